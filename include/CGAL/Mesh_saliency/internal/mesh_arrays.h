@@ -1,0 +1,193 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_MESH_ARRAYS_H
+#define CGAL_MESH_SALIENCY_INTERNAL_MESH_ARRAYS_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double squared_distance(const Vec3& a, const Vec3& b) { const Vec3 d = a - b; return dot(d, d); }
+inline double distance(const Vec3& a, const Vec3& b) { return std::sqrt(squared_distance(a, b)); }
+
+constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
+
+// Compressed rows: the items of row i are items[offsets[i]] .. items[offsets[i+1]-1].
+struct Compressed_rows
+{
+  std::vector<std::size_t> offsets;
+  std::vector<std::size_t> items;
+
+  std::size_t begin(std::size_t i) const { return offsets[i]; }
+  std::size_t end(std::size_t i) const { return offsets[i + 1]; }
+  std::size_t size(std::size_t i) const { return offsets[i + 1] - offsets[i]; }
+};
+
+// A flat, index-based copy of a triangle mesh. The saliency and segmentation
+// algorithms visit millions of small neighbourhoods; reading contiguous arrays
+// instead of going through the graph traits and property maps each time is what
+// keeps them near one microsecond per vertex, and the copy is made once per call.
+struct Mesh_arrays
+{
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_faces = 0;
+  std::vector<Vec3> points;
+  std::vector<std::array<std::size_t, 3>> face_vertices;
+  // face_neighbors[f][j]: the face across the edge (face_vertices[f][j], face_vertices[f][(j+1)%3]),
+  // no_index on a border edge.
+  std::vector<std::array<std::size_t, 3>> face_neighbors;
+  std::vector<Vec3> face_normals;   // unit length, or zero for a degenerate face
+  std::vector<Vec3> vertex_normals; // unit length, or zero for an isolated vertex
+  std::vector<double> face_areas;
+  double total_area = 0;
+  Compressed_rows vertex_neighbors; // adjacent vertices, in the order of the halfedges around the vertex
+  Compressed_rows vertex_faces;     // incident faces
+};
+
+template <class TriangleMesh>
+void check_triangle_mesh(const TriangleMesh& tm, const char* function_name)
+{
+  for(auto f : faces(tm))
+    if(!CGAL::is_triangle(halfedge(f, tm), tm))
+      throw std::invalid_argument(std::string(function_name) +
+                                  ": the mesh has a face that is not a triangle "
+                                  "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces())");
+}
+
+template <class TriangleMesh, class NamedParameters>
+Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, const char* function_name)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+
+  check_triangle_mesh(tm, function_name);
+
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
+  const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
+  const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, tm));
+  const auto vim = get_initialized_vertex_index_map(tm, np);
+  const auto fim = get_initialized_face_index_map(tm, np);
+  const auto geometry = CGAL::parameters::vertex_point_map(vpm).geom_traits(gt);
+
+  Mesh_arrays m;
+  m.number_of_vertices = num_vertices(tm);
+  m.number_of_faces = num_faces(tm);
+  m.points.resize(m.number_of_vertices);
+  m.vertex_normals.assign(m.number_of_vertices, Vec3{0, 0, 0});
+  for(auto v : vertices(tm))
+  {
+    const auto& p = get(vpm, v);
+    const Vec3 q{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    if(!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
+      throw std::invalid_argument(std::string(function_name) + ": vertex " + std::to_string(get(vim, v)) +
+                                  " has a coordinate that is not a finite number");
+    m.points[get(vim, v)] = q;
+  }
+
+  m.face_vertices.resize(m.number_of_faces);
+  m.face_neighbors.resize(m.number_of_faces);
+  m.face_normals.resize(m.number_of_faces);
+  m.face_areas.resize(m.number_of_faces);
+  for(auto f : faces(tm))
+  {
+    const std::size_t fi = get(fim, f);
+    int j = 0;
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      m.face_vertices[fi][j] = get(vim, source(h, tm));
+      const auto g = face(opposite(h, tm), tm);
+      m.face_neighbors[fi][j] = (g == boost::graph_traits<TriangleMesh>::null_face()) ? no_index : get(fim, g);
+      ++j;
+    }
+    const auto n = PMP::compute_face_normal(f, tm, geometry);
+    m.face_normals[fi] = Vec3{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
+    m.face_areas[fi] = CGAL::to_double(PMP::face_area(f, tm, geometry));
+    m.total_area += m.face_areas[fi];
+  }
+
+  // Area-weighted vertex normals; computed from the face normals above rather than
+  // with PMP::compute_vertex_normal, whose angle weighting divides by zero-length
+  // edges of degenerate faces.
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+    for(std::size_t v : m.face_vertices[f])
+      m.vertex_normals[v] = m.vertex_normals[v] + m.face_areas[f] * m.face_normals[f];
+  for(Vec3& n : m.vertex_normals)
+  {
+    const double len = std::sqrt(dot(n, n));
+    n = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
+  }
+
+  m.vertex_neighbors.offsets.assign(m.number_of_vertices + 1, 0);
+  m.vertex_faces.offsets.assign(m.number_of_vertices + 1, 0);
+  for(auto v : vertices(tm))
+  {
+    const std::size_t vi = get(vim, v);
+    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
+      continue;
+    for(auto h : halfedges_around_target(halfedge(v, tm), tm))
+    {
+      ++m.vertex_neighbors.offsets[vi + 1];
+      if(!is_border(h, tm))
+        ++m.vertex_faces.offsets[vi + 1];
+    }
+  }
+  for(std::size_t i = 0; i < m.number_of_vertices; ++i)
+  {
+    m.vertex_neighbors.offsets[i + 1] += m.vertex_neighbors.offsets[i];
+    m.vertex_faces.offsets[i + 1] += m.vertex_faces.offsets[i];
+  }
+  m.vertex_neighbors.items.resize(m.vertex_neighbors.offsets.back());
+  m.vertex_faces.items.resize(m.vertex_faces.offsets.back());
+  for(auto v : vertices(tm))
+  {
+    const std::size_t vi = get(vim, v);
+    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
+      continue;
+    std::size_t nn = m.vertex_neighbors.offsets[vi], nf = m.vertex_faces.offsets[vi];
+    for(auto h : halfedges_around_target(halfedge(v, tm), tm))
+    {
+      m.vertex_neighbors.items[nn++] = get(vim, source(h, tm));
+      if(!is_border(h, tm))
+        m.vertex_faces.items[nf++] = get(fim, face(h, tm));
+    }
+  }
+  return m;
+}
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_MESH_ARRAYS_H

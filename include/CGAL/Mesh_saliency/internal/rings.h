@@ -1,0 +1,123 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_RINGS_H
+#define CGAL_MESH_SALIENCY_INTERNAL_RINGS_H
+
+#include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+// Epoch-stamped membership flags: clearing is O(1), so a neighbourhood query costs
+// the size of the neighbourhood, not the size of the mesh.
+class Stamped_set
+{
+public:
+  explicit Stamped_set(std::size_t n = 0) : stamps_(n, 0) {}
+
+  void clear()
+  {
+    if(++epoch_ == 0) // wrapped around: old stamps could collide with new epochs
+    {
+      std::fill(stamps_.begin(), stamps_.end(), 0u);
+      epoch_ = 1;
+    }
+  }
+  bool contains(std::size_t i) const { return stamps_[i] == epoch_; }
+  // Returns true if i was not in the set.
+  bool insert(std::size_t i)
+  {
+    if(stamps_[i] == epoch_)
+      return false;
+    stamps_[i] = epoch_;
+    return true;
+  }
+
+private:
+  std::vector<std::uint32_t> stamps_;
+  std::uint32_t epoch_ = 1;
+};
+
+// The k-ring neighbourhood of a vertex, with the semantics of a breadth-first search
+// on the vertex graph stopped at depth k:
+// crown C_i = the vertices at edge-hop distance exactly i (C_0 = {v}),
+// ring R_k = the faces incident to a vertex at distance < k.
+// If the connected component is exhausted before depth k, the crowns stop at the
+// deepest level reached and the ring holds every face of the component.
+class K_ring
+{
+public:
+  explicit K_ring(const Mesh_arrays& mesh)
+    : mesh_(mesh), visited_vertices_(mesh.number_of_vertices), ring_faces_(mesh.number_of_faces)
+  {}
+
+  void collect(std::size_t v, unsigned k)
+  {
+    visited_vertices_.clear();
+    ring_faces_.clear();
+    vertices_.clear();
+    crown_begin_.clear();
+    faces_.clear();
+
+    vertices_.push_back(v);
+    visited_vertices_.insert(v);
+    crown_begin_.push_back(0);
+    for(unsigned depth = 0; depth < k; ++depth)
+    {
+      const std::size_t level_begin = crown_begin_.back(), level_end = vertices_.size();
+      for(std::size_t i = level_begin; i < level_end; ++i)
+      {
+        const std::size_t u = vertices_[i];
+        for(std::size_t j = mesh_.vertex_neighbors.begin(u); j < mesh_.vertex_neighbors.end(u); ++j)
+        {
+          const std::size_t w = mesh_.vertex_neighbors.items[j];
+          if(visited_vertices_.insert(w))
+            vertices_.push_back(w);
+        }
+        for(std::size_t j = mesh_.vertex_faces.begin(u); j < mesh_.vertex_faces.end(u); ++j)
+        {
+          const std::size_t f = mesh_.vertex_faces.items[j];
+          if(ring_faces_.insert(f))
+            faces_.push_back(f);
+        }
+      }
+      if(vertices_.size() == level_end) // nothing new: the component is exhausted
+        break;
+      crown_begin_.push_back(level_end);
+    }
+  }
+
+  // Number of crowns C_0 .. C_K collected; K = number_of_crowns() - 1 <= k.
+  std::size_t number_of_crowns() const { return crown_begin_.size(); }
+  const std::size_t* crown_begin(std::size_t i) const { return vertices_.data() + crown_begin_[i]; }
+  const std::size_t* crown_end(std::size_t i) const
+  {
+    return vertices_.data() + (i + 1 < crown_begin_.size() ? crown_begin_[i + 1] : vertices_.size());
+  }
+  const std::vector<std::size_t>& faces() const { return faces_; }
+  bool contains_face(std::size_t f) const { return ring_faces_.contains(f); }
+  const Mesh_arrays& mesh() const { return mesh_; }
+
+private:
+  const Mesh_arrays& mesh_;
+  Stamped_set visited_vertices_;
+  Stamped_set ring_faces_;
+  std::vector<std::size_t> vertices_;    // in BFS order, crown after crown
+  std::vector<std::size_t> crown_begin_; // start of each crown in vertices_
+  std::vector<std::size_t> faces_;
+};
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_RINGS_H

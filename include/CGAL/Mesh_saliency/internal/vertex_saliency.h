@@ -1,0 +1,137 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_VERTEX_SALIENCY_H
+#define CGAL_MESH_SALIENCY_INTERNAL_VERTEX_SALIENCY_H
+
+#include <CGAL/Mesh_saliency/internal/boundary_strength.h>
+#include <CGAL/Mesh_saliency/internal/protrusion_degree.h>
+#include <CGAL/Mesh_saliency/internal/rings.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+struct Saliency_settings
+{
+  int number_of_rings = 3;
+  double protrusion_weight = 0.5;
+  double boundary_weight = 0.3;
+  double part_size_weight = 0.2;
+  bool convex_protrusion_only = true;
+
+  // Throws std::invalid_argument naming the function and the parameter.
+  void check(const char* function_name) const
+  {
+    auto fail = [&](const std::string& what) {
+      throw std::invalid_argument(std::string(function_name) + ": " + what);
+    };
+    if(number_of_rings < 1)
+      fail("number_of_rings must be at least 1");
+    const double w[3] = {protrusion_weight, boundary_weight, part_size_weight};
+    for(double x : w)
+      if(!(x >= 0) || !std::isfinite(x))
+        fail("the weights protrusion_weight, boundary_weight, part_size_weight must be finite and non-negative");
+    if(w[0] + w[1] + w[2] <= 0)
+      fail("at least one of protrusion_weight, boundary_weight, part_size_weight must be positive");
+  }
+};
+
+// The three factors of every vertex, raw (before normalisation over the mesh).
+struct Vertex_factors
+{
+  std::vector<double> protrusion, boundary_strength, relative_size;
+  std::vector<char> has_ring; // false for an isolated vertex
+};
+
+// +1 if the mesh's faces are oriented outwards (positive signed volume), -1 otherwise.
+inline double outward_orientation(const Mesh_arrays& mesh)
+{
+  double six_volume = 0;
+  for(const auto& fv : mesh.face_vertices)
+    six_volume += dot(mesh.points[fv[0]], cross(mesh.points[fv[1]], mesh.points[fv[2]]));
+  return six_volume < 0 ? -1.0 : 1.0;
+}
+
+inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings,
+                                   std::size_t first, std::size_t last, Vertex_factors& out)
+{
+  K_ring ring(mesh);
+  const double orientation = outward_orientation(mesh);
+  const double inverse_total_area = mesh.total_area > 0 ? 1.0 / mesh.total_area : 0.0;
+  for(std::size_t v = first; v < last; ++v)
+  {
+    if(mesh.vertex_faces.size(v) == 0 && mesh.vertex_neighbors.size(v) == 0)
+    {
+      out.protrusion[v] = out.boundary_strength[v] = out.relative_size[v] = 0;
+      out.has_ring[v] = 0;
+      continue;
+    }
+    ring.collect(v, unsigned(settings.number_of_rings));
+    out.has_ring[v] = 1;
+    out.protrusion[v] = protrusion_degree(ring, settings.convex_protrusion_only, orientation);
+    out.boundary_strength[v] =
+        boundary_strength(mesh, ring.faces(), [&ring](std::size_t f) { return ring.contains_face(f); });
+    double area = 0;
+    for(std::size_t f : ring.faces())
+      area += mesh.face_areas[f];
+    out.relative_size[v] = area * inverse_total_area;
+  }
+}
+
+// Min-max normalisation to [0, 1] over the vertices that have a ring; the others get 0.
+// A factor that is constant over the mesh normalises to 0 everywhere.
+inline void normalize_min_max(std::vector<double>& values, const std::vector<char>& has_ring)
+{
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for(std::size_t i = 0; i < values.size(); ++i)
+    if(has_ring[i])
+    {
+      lo = (std::min)(lo, values[i]);
+      hi = (std::max)(hi, values[i]);
+    }
+  const double range = hi - lo;
+  for(std::size_t i = 0; i < values.size(); ++i)
+    values[i] = (has_ring[i] && range > 0) ? (values[i] - lo) / range : 0.0;
+}
+
+// Computes the normalised factors and the saliency of every vertex, indexed as in `mesh`.
+inline std::vector<double> compute_vertex_saliency(const Mesh_arrays& mesh, const Saliency_settings& settings,
+                                                   Vertex_factors& factors)
+{
+  const std::size_t n = mesh.number_of_vertices;
+  factors.protrusion.resize(n);
+  factors.boundary_strength.resize(n);
+  factors.relative_size.resize(n);
+  factors.has_ring.resize(n);
+  compute_vertex_factors(mesh, settings, 0, n, factors);
+
+  normalize_min_max(factors.protrusion, factors.has_ring);
+  normalize_min_max(factors.boundary_strength, factors.has_ring);
+  normalize_min_max(factors.relative_size, factors.has_ring);
+
+  const double weight_sum = settings.protrusion_weight + settings.boundary_weight + settings.part_size_weight;
+  const double a = settings.protrusion_weight / weight_sum, b = settings.boundary_weight / weight_sum,
+               c = settings.part_size_weight / weight_sum;
+  std::vector<double> saliency(n);
+  for(std::size_t v = 0; v < n; ++v)
+    saliency[v] = std::clamp(a * factors.protrusion[v] + b * factors.boundary_strength[v] + c * factors.relative_size[v],
+                             0.0, 1.0);
+  return saliency;
+}
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_VERTEX_SALIENCY_H

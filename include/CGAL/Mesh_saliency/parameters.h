@@ -1,0 +1,101 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_PARAMETERS_H
+#define CGAL_MESH_SALIENCY_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Mesh_saliency {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal_np {
+enum number_of_rings_t { number_of_rings };
+enum protrusion_weight_t { protrusion_weight };
+enum boundary_weight_t { boundary_weight };
+enum part_size_weight_t { part_size_weight };
+enum convex_protrusion_only_t { convex_protrusion_only };
+enum vertex_protrusion_map_t { vertex_protrusion_map };
+enum vertex_boundary_strength_map_t { vertex_boundary_strength_map };
+enum vertex_relative_size_map_t { vertex_relative_size_map };
+enum saliency_threshold_t { saliency_threshold };
+enum minimum_part_size_t { minimum_part_size };
+enum maximum_number_of_segments_t { maximum_number_of_segments };
+enum number_of_segments_t { number_of_segments };
+enum effective_area_weight_t { effective_area_weight };
+enum fuzzy_region_depth_t { fuzzy_region_depth };
+enum maximum_iteration_depth_t { maximum_iteration_depth };
+enum segmentation_variant_t { segmentation_variant };
+} // namespace internal_np
+/// \endcond
+
+/*!
+  \ingroup PkgMeshSaliencyRef
+
+  Named parameters of this package. CGAL's own named parameters
+  (`CGAL::parameters::vertex_point_map()`, `geom_traits()`, ...) are accepted
+  as well. CGAL's `.`-chaining syntax only knows CGAL's tags, so each function
+  here takes the parameters to extend as an optional second argument:
+
+  \code
+  namespace msp = CGAL::Mesh_saliency::parameters;
+  auto np = msp::number_of_rings(4, msp::protrusion_weight(0.6))
+              .vertex_point_map(get(CGAL::vertex_point, mesh));
+  \endcode
+*/
+namespace parameters {
+
+/// \cond SKIP_IN_MANUAL
+#define CGAL_MESH_SALIENCY_NAMED_PARAMETER(NAME)                                     \
+  template <typename T, typename Base = CGAL::parameters::Default_named_parameters> \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base>                  \
+  NAME(const T& value, const Base& base = Base())                                  \
+  {                                                                                \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base>(value, base); \
+  }
+/// \endcond
+
+/// Number of rings \f$k\f$ of the neighbourhood \f$R_k(v)\f$ (an integer, at least 1).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(number_of_rings)
+/// Weight \f$\alpha\f$ of the protrusion degree (non-negative).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(protrusion_weight)
+/// Weight of the boundary strength (non-negative; \f$\beta\f$ in Eq. 20 of the paper, \f$\gamma\f$ in Eq. 15).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(boundary_weight)
+/// Weight of the relative part size (non-negative; \f$\gamma\f$ in Eq. 20 of the paper, \f$\beta\f$ in Eq. 15).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(part_size_weight)
+/// `true`: a vertex whose neighbourhood is concave (a pit) gets protrusion 0.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(convex_protrusion_only)
+/// Optional output: normalised protrusion degree per vertex.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(vertex_protrusion_map)
+/// Optional output: normalised boundary strength per vertex.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(vertex_boundary_strength_map)
+/// Optional output: normalised relative size per vertex.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(vertex_relative_size_map)
+/// Saliency threshold \f$S_T\f$ of a feature point, in [0, 1).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(saliency_threshold)
+/// Minimum relative part size \f$PR_{min}\f$, in [0, 1).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(minimum_part_size)
+/// Maximum number of segments (at least 1).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(maximum_number_of_segments)
+/// Target number of segments (at least 1); 0 lets the method decide.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(number_of_segments)
+/// Weight \f$\delta\f$ of the surface area in the effective area (Eq. 23), in [0, 1].
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(effective_area_weight)
+/// Number of face rings on each side of a part boundary in the fuzzy region.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(fuzzy_region_depth)
+/// Maximum number of grow-and-cut iterations.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(maximum_iteration_depth)
+/// The variant of the segmentation pipeline (see `CGAL::Mesh_saliency::Segmentation_variant`).
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(segmentation_variant)
+
+#undef CGAL_MESH_SALIENCY_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_PARAMETERS_H

@@ -1,0 +1,19 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+# Folder of the Princeton benchmark's development split, used by the tests that
+# compare with the benchmark's own evaluator; they skip themselves when it is absent.
+set(MESH_SALIENCY_PSB_DIR "${PROJECT_SOURCE_DIR}/../shared/psb" CACHE PATH
+    "Princeton Segmentation Benchmark data folder (optional, for reference-value tests)")
+
+# mesh_saliency_test(<name>): test/<name>.cpp, one Boost.Test executable, one CTest test.
+function(mesh_saliency_test name)
+  mesh_saliency_program(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
+      MESH_SALIENCY_PSB_DIR="${MESH_SALIENCY_PSB_DIR}")
+  add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
+endfunction()
+
+mesh_saliency_test(test_rings)
+mesh_saliency_test(test_vertex_saliency)
+mesh_saliency_test(test_part_saliency)
