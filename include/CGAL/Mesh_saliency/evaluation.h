@@ -33,12 +33,14 @@ namespace Mesh_saliency {
 */
 struct Hamming_distance
 {
-  /// Missing rate \f$R_m = \sum_j (|S_{2,j}| - \max_i |S_{1,i} \cap S_{2,j}|) / A\f$:
-  /// the area fraction of the reference not covered by the best match of each of its
-  /// segments; large when \f$S_1\f$ merges reference segments.
+  /// \f$R_m = \sum_j (|S_{2,j}| - \max_i |S_{1,i} \cap S_{2,j}|) / A\f$ (the benchmark's
+  /// "missing rate" when \f$S_2\f$ is the reference): the area fraction of the reference
+  /// outside the best match in \f$S_1\f$ of each of its segments. Large when \f$S_1\f$
+  /// splits reference segments; 0 when every reference segment lies inside one segment
+  /// of \f$S_1\f$ (e.g.\ \f$S_1\f$ a single segment).
   double rm = 0;
-  /// False-alarm rate \f$R_f\f$: the same with \f$S_1\f$ and \f$S_2\f$ swapped; large when
-  /// \f$S_1\f$ splits reference segments.
+  /// \f$R_f\f$ ("false-alarm rate"): the same with \f$S_1\f$ and \f$S_2\f$ swapped. Large
+  /// when \f$S_1\f$ merges reference segments; 0 when \f$S_1\f$ refines \f$S_2\f$.
   double rf = 0;
   /// \f$(R_m + R_f) / 2\f$, symmetric in \f$S_1, S_2\f$.
   double hd = 0;
