@@ -23,22 +23,6 @@ namespace Mesh_saliency {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-template <class NamedParameters>
-Saliency_settings saliency_settings(const NamedParameters& np)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  Saliency_settings s;
-  s.number_of_rings = choose_parameter(get_parameter(np, internal_np::number_of_rings), s.number_of_rings);
-  s.protrusion_weight = choose_parameter(get_parameter(np, internal_np::protrusion_weight), s.protrusion_weight);
-  s.boundary_weight = choose_parameter(get_parameter(np, internal_np::boundary_weight), s.boundary_weight);
-  s.part_size_weight = choose_parameter(get_parameter(np, internal_np::part_size_weight), s.part_size_weight);
-  s.convex_protrusion_only =
-      choose_parameter(get_parameter(np, internal_np::convex_protrusion_only), s.convex_protrusion_only);
-  s.check("CGAL::Mesh_saliency");
-  return s;
-}
-
 template <class Tag, class NamedParameters, class TriangleMesh, class VertexIndexMap>
 void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm, VertexIndexMap vim,
                                const std::vector<double>& values)
@@ -141,7 +125,7 @@ std::pair<double, double> vertex_saliency_values(const TriangleMesh& tm, VertexS
                                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::vertex_saliency_values";
-  const internal::Saliency_settings settings = internal::saliency_settings(np);
+  const internal::Saliency_settings settings = internal::saliency_settings(np, name);
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
 
   internal::Vertex_factors factors;

@@ -94,8 +94,8 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
 
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
-  const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
-  const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                    get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = get_initialized_vertex_index_map(tm, np);
   const auto fim = get_initialized_face_index_map(tm, np);

@@ -9,6 +9,8 @@
 
 #include <CGAL/Mesh_saliency/internal/rings.h>
 
+#include <cmath>
+
 namespace CGAL {
 namespace Mesh_saliency {
 namespace internal {
@@ -47,6 +49,9 @@ inline double crown_diameter(const K_ring& ring, std::size_t i, const Vec3& cent
 // Protrusion degree of the ring's centre vertex (paper Eq. 12, with the k terms of Eq. 19):
 // the length of the polyline through the crown centroids c_0 = v, c_1, ..., c_K divided by
 // the diameter of the outermost crown C_K. 0 when there is no crown or the crown has no extent.
+// Where the ring is cut open by a border of the mesh, its crowns are lopsided and their
+// centroids drift sideways even on a flat patch; there only the path's component along
+// the vertex normal counts, so that a flat open border is not mistaken for a protrusion.
 // With convex_only, a vertex that lies behind the outermost crown centroid along its
 // outward normal (a pit, not a protrusion) gets 0; orientation is +1 or -1, the sign that
 // makes the mesh's normals point outwards.
@@ -59,13 +64,14 @@ inline double protrusion_degree(const K_ring& ring, bool convex_only, double ori
   const std::size_t v = *ring.crown_begin(0);
   double path_length = 0;
   Vec3 previous = mesh.points[v], c = previous;
+  const Vec3& normal = mesh.vertex_normals[v];
   for(std::size_t i = 1; i <= K; ++i)
   {
     c = crown_centroid(ring, i);
-    path_length += distance(previous, c);
+    path_length += ring.touches_border() ? std::fabs(dot(c - previous, normal)) : distance(previous, c);
     previous = c;
   }
-  if(convex_only && orientation * dot(mesh.points[v] - c, mesh.vertex_normals[v]) <= 0)
+  if(convex_only && orientation * dot(mesh.points[v] - c, normal) <= 0)
     return 0;
   const double diameter = crown_diameter(ring, K, c);
   return diameter > 0 ? path_length / diameter : 0;

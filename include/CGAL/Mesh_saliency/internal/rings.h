@@ -67,6 +67,7 @@ public:
     vertices_.clear();
     crown_begin_.clear();
     faces_.clear();
+    touches_border_ = false;
 
     vertices_.push_back(v);
     visited_vertices_.insert(v);
@@ -77,6 +78,9 @@ public:
       for(std::size_t i = level_begin; i < level_end; ++i)
       {
         const std::size_t u = vertices_[i];
+        // a manifold vertex has as many faces as neighbours unless it lies on a border
+        if(mesh_.vertex_neighbors.size(u) != mesh_.vertex_faces.size(u))
+          touches_border_ = true;
         for(std::size_t j = mesh_.vertex_neighbors.begin(u); j < mesh_.vertex_neighbors.end(u); ++j)
         {
           const std::size_t w = mesh_.vertex_neighbors.items[j];
@@ -105,6 +109,8 @@ public:
   }
   const std::vector<std::size_t>& faces() const { return faces_; }
   bool contains_face(std::size_t f) const { return ring_faces_.contains(f); }
+  // Whether a vertex at distance < k lies on a border of the mesh (the ring is cut open).
+  bool touches_border() const { return touches_border_; }
   const Mesh_arrays& mesh() const { return mesh_; }
 
 private:
@@ -114,6 +120,7 @@ private:
   std::vector<std::size_t> vertices_;    // in BFS order, crown after crown
   std::vector<std::size_t> crown_begin_; // start of each crown in vertices_
   std::vector<std::size_t> faces_;
+  bool touches_border_ = false;
 };
 
 } // namespace internal

@@ -9,7 +9,9 @@
 
 #include <CGAL/Mesh_saliency/internal/boundary_strength.h>
 #include <CGAL/Mesh_saliency/internal/protrusion_degree.h>
+#include <CGAL/Mesh_saliency/internal/part_saliency.h>
 #include <CGAL/Mesh_saliency/internal/rings.h>
+#include <CGAL/Mesh_saliency/parameters.h>
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +47,30 @@ struct Saliency_settings
     if(w[0] + w[1] + w[2] <= 0)
       fail("at least one of protrusion_weight, boundary_weight, part_size_weight must be positive");
   }
+
+  Part_weights part_weights() const
+  {
+    const double sum = protrusion_weight + boundary_weight + part_size_weight;
+    return Part_weights{protrusion_weight / sum, boundary_weight / sum, part_size_weight / sum};
+  }
 };
+
+// Reads and checks the saliency parameters; throws std::invalid_argument naming `function_name`.
+template <class NamedParameters>
+Saliency_settings saliency_settings(const NamedParameters& np, const char* function_name)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Saliency_settings s;
+  s.number_of_rings = choose_parameter(get_parameter(np, internal_np::number_of_rings), s.number_of_rings);
+  s.protrusion_weight = choose_parameter(get_parameter(np, internal_np::protrusion_weight), s.protrusion_weight);
+  s.boundary_weight = choose_parameter(get_parameter(np, internal_np::boundary_weight), s.boundary_weight);
+  s.part_size_weight = choose_parameter(get_parameter(np, internal_np::part_size_weight), s.part_size_weight);
+  s.convex_protrusion_only =
+      choose_parameter(get_parameter(np, internal_np::convex_protrusion_only), s.convex_protrusion_only);
+  s.check(function_name);
+  return s;
+}
 
 // The three factors of every vertex, raw (before normalisation over the mesh).
 struct Vertex_factors
@@ -89,9 +114,11 @@ inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_setti
   }
 }
 
-// Min-max normalisation to [0, 1] over the vertices that have a ring; the others get 0.
-// A factor that is constant over the mesh normalises to 0 everywhere.
-inline void normalize_min_max(std::vector<double>& values, const std::vector<char>& has_ring)
+// Min-max normalisation to [0, 1] over the vertices that have a ring (the others get 0),
+// with a floor on the range: plain min-max would stretch the sampling noise of a shape
+// without features (a sphere) over [0, 1]; with the floor, variations smaller than it stay
+// small. A factor that is constant over the mesh normalises to 0 everywhere.
+inline void normalize_min_max(std::vector<double>& values, const std::vector<char>& has_ring, double range_floor)
 {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for(std::size_t i = 0; i < values.size(); ++i)
@@ -100,7 +127,7 @@ inline void normalize_min_max(std::vector<double>& values, const std::vector<cha
       lo = (std::min)(lo, values[i]);
       hi = (std::max)(hi, values[i]);
     }
-  const double range = hi - lo;
+  const double range = (std::max)(hi - lo, range_floor);
   for(std::size_t i = 0; i < values.size(); ++i)
     values[i] = (has_ring[i] && range > 0) ? (values[i] - lo) / range : 0.0;
 }
@@ -116,16 +143,27 @@ inline std::vector<double> compute_vertex_saliency(const Mesh_arrays& mesh, cons
   factors.has_ring.resize(n);
   compute_vertex_factors(mesh, settings, 0, n, factors);
 
-  normalize_min_max(factors.protrusion, factors.has_ring);
-  normalize_min_max(factors.boundary_strength, factors.has_ring);
-  normalize_min_max(factors.relative_size, factors.has_ring);
+  // Range floors: PD 1/2 is a hemispherical cap (tan(pi/4)/2); BS 0.1 a mean dihedral
+  // angle of 37 degrees; ring sizes vary with the sampling, so RS is floored at its mean.
+  double mean_relative_size = 0;
+  std::size_t with_ring = 0;
+  for(std::size_t v = 0; v < n; ++v)
+    if(factors.has_ring[v])
+    {
+      mean_relative_size += factors.relative_size[v];
+      ++with_ring;
+    }
+  if(with_ring > 0)
+    mean_relative_size /= double(with_ring);
+  normalize_min_max(factors.protrusion, factors.has_ring, 0.5);
+  normalize_min_max(factors.boundary_strength, factors.has_ring, 0.1);
+  normalize_min_max(factors.relative_size, factors.has_ring, mean_relative_size);
 
-  const double weight_sum = settings.protrusion_weight + settings.boundary_weight + settings.part_size_weight;
-  const double a = settings.protrusion_weight / weight_sum, b = settings.boundary_weight / weight_sum,
-               c = settings.part_size_weight / weight_sum;
+  const Part_weights w = settings.part_weights();
   std::vector<double> saliency(n);
   for(std::size_t v = 0; v < n; ++v)
-    saliency[v] = std::clamp(a * factors.protrusion[v] + b * factors.boundary_strength[v] + c * factors.relative_size[v],
+    saliency[v] = std::clamp(w.protrusion * factors.protrusion[v] + w.boundary * factors.boundary_strength[v] +
+                                 w.part_size * factors.relative_size[v],
                              0.0, 1.0);
   return saliency;
 }
