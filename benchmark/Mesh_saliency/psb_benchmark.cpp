@@ -1,0 +1,705 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+// psb_benchmark: the Princeton Segmentation Benchmark driver. See
+// benchmark/README.md for the sub-commands and the measured tables.
+
+#include "psb_dataset.h"
+#include "psb_methods.h"
+#include "psb_report.h"
+#include "psb_timing.h"
+
+#include <CGAL/Mesh_saliency/evaluation.h>
+#include <CGAL/Mesh_saliency/seg_io.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+namespace MS = CGAL::Mesh_saliency;
+using psb::Mesh;
+
+namespace {
+
+const char* const usage_text =
+  "usage:\n"
+  "  psb_benchmark evaluate MESH.off SEG.seg REF.seg\n"
+  "  psb_benchmark segment MESH.off OUT.seg [--method saliency|sdf|none] [--segments K]\n"
+  "  psb_benchmark run --data DIR [--ids 1-5,21,...] [--methods saliency,sdf,sdf-k,none]\n"
+  "                    [--jobs N] [--out DIR]\n"
+  "  psb_benchmark human --data DIR [--ids ...] [--jobs N] [--out DIR]\n"
+  "\n"
+  "DIR is the benchmark's data/ folder: off/N.off, seg/N/N_k.seg or seg/Benchmark/N/N_k.seg,\n"
+  "nseg_by_model.txt. A method name with -k (run only) gets the number of segments of\n"
+  "nseg_by_model.txt. Exit status: 0 done, 1 error, 2 bad command line.\n";
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+// --name value options after the positional arguments.
+class Arguments
+{
+public:
+  Arguments(int argc, char** argv, int first, const std::vector<std::string>& known)
+  {
+    for(int i = first; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      if(a.compare(0, 2, "--") != 0)
+      {
+        positional_.push_back(a);
+        continue;
+      }
+      if(std::find(known.begin(), known.end(), a) == known.end())
+        throw Usage_error("unknown option " + a);
+      if(i + 1 >= argc)
+        throw Usage_error(a + " needs a value");
+      options_[a] = argv[++i];
+    }
+  }
+  const std::vector<std::string>& positional() const { return positional_; }
+  std::string get(const std::string& name, const std::string& fallback) const
+  {
+    const auto it = options_.find(name);
+    return it == options_.end() ? fallback : it->second;
+  }
+  bool has(const std::string& name) const { return options_.count(name) > 0; }
+  std::size_t get_count(const std::string& name, std::size_t fallback, std::size_t minimum) const
+  {
+    if(!has(name))
+      return fallback;
+    const std::string v = get(name, "");
+    if(!psb::is_number(v) || v.size() > 9 || std::stoul(v) < minimum)
+      throw Usage_error(name + " needs an integer >= " + std::to_string(minimum) + ", not '" + v + "'");
+    return std::stoul(v);
+  }
+
+private:
+  std::vector<std::string> positional_;
+  std::map<std::string, std::string> options_;
+};
+
+// Reads a closed or open triangle mesh; the message says what is wrong.
+Mesh read_mesh(const std::string& path)
+{
+  Mesh m;
+  if(!std::filesystem::exists(path))
+    throw std::runtime_error(path + ": no such file");
+  if(!CGAL::IO::read_polygon_mesh(path, m))
+    throw std::runtime_error(path + ": cannot read the mesh");
+  if(faces(m).empty())
+    throw std::runtime_error(path + ": the mesh has no face");
+  if(!CGAL::is_triangle_mesh(m))
+    throw std::runtime_error(path + ": not a triangle mesh");
+  return m;
+}
+
+std::vector<std::size_t> ids_by_face_index(const Mesh& m, const std::vector<std::size_t>& ids_in_face_order)
+{
+  // Surface_mesh read from a file has no removed faces: face index = order of faces(m).
+  std::vector<std::size_t> ids(num_faces(m));
+  std::size_t k = 0;
+  for(auto f : faces(m))
+    ids[std::size_t(f)] = ids_in_face_order[k++];
+  return ids;
+}
+
+void write_segmentation(const std::filesystem::path& path, const Mesh& m, const std::vector<std::size_t>& ids)
+{
+  std::vector<std::size_t> in_order;
+  in_order.reserve(ids.size());
+  for(auto f : faces(m))
+    in_order.push_back(ids[std::size_t(f)]);
+  psb::write_file_atomically(path, [&](std::ostream& out) { MS::write_seg(out, in_order, path.string()); });
+}
+
+std::string timings_json(const psb::Phase_timings& t)
+{
+  std::string s = "{";
+  bool first = true;
+  for(const psb::Phase& p : t.phases())
+  {
+    s += std::string(first ? "" : ", ") + psb::json_string(p.name) + ": {\"wall\": " +
+         psb::json_number(p.wall) + ", \"cpu\": " + psb::json_number(p.cpu) + "}";
+    first = false;
+  }
+  return s + "}";
+}
+
+// ---------------------------------------------------------------- evaluate
+
+int evaluate(const Arguments& args)
+{
+  if(args.positional().size() != 3)
+    throw Usage_error("evaluate takes MESH.off SEG.seg REF.seg");
+  const Mesh m = read_mesh(args.positional()[0]);
+  const MS::Segmentation_evaluator evaluator(m);
+  const auto segmentation =
+    evaluator.segmentation(ids_by_face_index(m, MS::read_seg(args.positional()[1], num_faces(m))));
+  const auto reference =
+    evaluator.segmentation(ids_by_face_index(m, MS::read_seg(args.positional()[2], num_faces(m))));
+  const psb::Scores s = psb::scores_of(evaluator.compare(segmentation, reference));
+  std::cout << "{\"cd\": " << psb::json_number(s.cd);
+  for(int metric : {psb::HD, psb::RM, psb::RF, psb::RI, psb::GCE, psb::LCE, psb::GCE_FACES, psb::LCE_FACES})
+    std::cout << ", \"" << psb::metric_key(metric) << "\": " << psb::json_number(s.value[metric]);
+  std::cout << "}\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- segment
+
+const psb::Segmentation_method& available_method(const std::string& name)
+{
+  const psb::Segmentation_method* method = psb::find_method(name);
+  if(method == nullptr)
+  {
+    std::string names;
+    for(const auto& m : psb::segmentation_methods())
+      names += (names.empty() ? "" : ", ") + m.name;
+    throw Usage_error("unknown method '" + name + "' (known: " + names + ")");
+  }
+  if(!method->segment)
+    throw std::runtime_error("method '" + name + "' is not available yet in this build");
+  return *method;
+}
+
+std::string default_method()
+{
+  for(const auto& m : psb::segmentation_methods())
+    if(m.segment)
+      return m.name;
+  return "none";
+}
+
+// Runs a method and adds the "total" phase.
+std::size_t run_method(const psb::Segmentation_method& method, const Mesh& m, std::vector<std::size_t>& ids,
+                       std::size_t target, psb::Phase_timings& timings)
+{
+  const double wall0 = psb::wall_seconds(), cpu0 = psb::cpu_seconds();
+  const std::size_t n = method.segment(m, ids, target, timings);
+  timings.add("total", psb::wall_seconds() - wall0, psb::cpu_seconds() - cpu0);
+  if(ids.size() != num_faces(m))
+    throw std::runtime_error("method '" + method.name + "' returned " + std::to_string(ids.size()) +
+                             " ids for " + std::to_string(num_faces(m)) + " faces");
+  return n;
+}
+
+int segment(const Arguments& args)
+{
+  if(args.positional().size() != 2)
+    throw Usage_error("segment takes MESH.off OUT.seg");
+  const psb::Segmentation_method& method = available_method(args.get("--method", default_method()));
+  const std::size_t target = args.get_count("--segments", 0, 1);
+  if(target > 0 && !method.takes_target)
+    throw Usage_error("method '" + method.name + "' does not take --segments");
+  const Mesh m = read_mesh(args.positional()[0]);
+  std::vector<std::size_t> ids;
+  psb::Phase_timings timings;
+  const std::size_t n = run_method(method, m, ids, target, timings);
+  write_segmentation(args.positional()[1], m, ids);
+  std::cout << "{\"method\": " << psb::json_string(method.name) << ", \"faces\": " << num_faces(m)
+            << ", \"segments\": " << n << ", \"phases\": " << timings_json(timings) << "}\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- run, human
+
+// One method of `run`: a registered method, with the target count from
+// nseg_by_model.txt when its name ends in -k.
+struct Run_method
+{
+  std::string name;
+  const psb::Segmentation_method* method;
+  bool by_model;
+};
+
+std::vector<Run_method> parse_methods(const std::string& list)
+{
+  std::vector<Run_method> result;
+  std::istringstream in(list);
+  std::string name;
+  while(std::getline(in, name, ','))
+  {
+    Run_method r{name, nullptr, false};
+    std::string base = name;
+    if(name.size() > 2 && name.compare(name.size() - 2, 2, "-k") == 0)
+    {
+      base = name.substr(0, name.size() - 2);
+      r.by_model = true;
+    }
+    r.method = &available_method(base);
+    if(r.by_model && !r.method->takes_target)
+      throw Usage_error("method '" + base + "' takes no number of segments, so '" + name + "' means nothing");
+    for(const Run_method& other : result)
+      if(other.name == name)
+        throw Usage_error("method '" + name + "' listed twice");
+    result.push_back(r);
+  }
+  if(result.empty())
+    throw Usage_error("--methods is empty");
+  return result;
+}
+
+struct Method_result
+{
+  bool ok = false;
+  std::string message; // why not ok
+  std::size_t segments = 0, target = 0;
+  psb::Scores scores; // mean over the human segmentations
+  psb::Phase_timings timings;
+};
+
+struct Model_result
+{
+  int model = 0;
+  std::size_t faces = 0, humans = 0;
+  std::vector<std::string> problems; // files skipped, methods failed
+  std::vector<Method_result> methods;
+  psb::Score_mean human; // `human` sub-command
+  bool ok = false;
+};
+
+// What both `run` and `human` need of one model: the mesh, its evaluator and
+// its valid human segmentations; bad files are recorded, not fatal.
+struct Loaded_model
+{
+  std::unique_ptr<Mesh> mesh;
+  std::unique_ptr<MS::Segmentation_evaluator> evaluator;
+  std::vector<MS::Segmentation_evaluator::Segmentation> humans;
+};
+
+Loaded_model load_model(const psb::Dataset& data, int model, Model_result& r)
+{
+  Loaded_model l;
+  l.mesh = std::make_unique<Mesh>(read_mesh(data.mesh_path(model).string()));
+  r.faces = num_faces(*l.mesh);
+  l.evaluator = std::make_unique<MS::Segmentation_evaluator>(*l.mesh);
+  const auto paths = data.human_segmentations(model);
+  if(paths.empty())
+    throw std::runtime_error("no human segmentation found for model " + std::to_string(model));
+  for(const auto& p : paths)
+    try
+    {
+      l.humans.push_back(
+        l.evaluator->segmentation(ids_by_face_index(*l.mesh, MS::read_seg(p.string(), r.faces))));
+    }
+    catch(const std::exception& e)
+    {
+      r.problems.push_back(std::string("skipped ") + e.what());
+    }
+  r.humans = l.humans.size();
+  if(l.humans.empty())
+    throw std::runtime_error("no valid human segmentation for model " + std::to_string(model));
+  return l;
+}
+
+void run_model(const psb::Dataset& data, int model, const std::vector<Run_method>& methods,
+               const std::filesystem::path& out, Model_result& r)
+{
+  r.model = model;
+  r.methods.assign(methods.size(), Method_result());
+  Loaded_model l;
+  try
+  {
+    l = load_model(data, model, r);
+  }
+  catch(const std::exception& e)
+  {
+    r.problems.push_back(e.what());
+    for(Method_result& m : r.methods)
+      m.message = "model not loaded";
+    return;
+  }
+  r.ok = true;
+  for(std::size_t i = 0; i < methods.size(); ++i)
+  {
+    Method_result& m = r.methods[i];
+    try
+    {
+      m.target = methods[i].by_model ? data.target_segments(model) : 0;
+      if(methods[i].by_model && m.target == 0)
+        throw std::runtime_error("no count for model " + std::to_string(model) + " in nseg_by_model.txt");
+      std::vector<std::size_t> ids;
+      m.segments = run_method(*methods[i].method, *l.mesh, ids, m.target, m.timings);
+      write_segmentation(out / "seg" / methods[i].name / (std::to_string(model) + ".seg"), *l.mesh, ids);
+      const auto s = l.evaluator->segmentation(ids);
+      psb::Score_mean mean;
+      for(const auto& h : l.humans)
+        mean.add(psb::scores_of(l.evaluator->compare(s, h)));
+      m.scores = mean.mean();
+      m.ok = true;
+    }
+    catch(const std::exception& e)
+    {
+      m.message = e.what();
+      r.problems.push_back(methods[i].name + ": " + e.what());
+    }
+  }
+}
+
+void human_model(const psb::Dataset& data, int model, Model_result& r)
+{
+  r.model = model;
+  try
+  {
+    const Loaded_model l = load_model(data, model, r);
+    if(l.humans.size() < 2)
+      throw std::runtime_error("fewer than two valid human segmentations for model " + std::to_string(model));
+    // Each human against each other one, both ways; the symmetric metrics are
+    // computed once per pair, Rm and Rf swap.
+    for(std::size_t i = 0; i < l.humans.size(); ++i)
+      for(std::size_t j = i + 1; j < l.humans.size(); ++j)
+      {
+        psb::Scores s = psb::scores_of(l.evaluator->compare(l.humans[i], l.humans[j]));
+        r.human.add(s);
+        std::swap(s.value[psb::RM], s.value[psb::RF]);
+        r.human.add(s);
+      }
+    r.ok = true;
+  }
+  catch(const std::exception& e)
+  {
+    r.problems.push_back(e.what());
+  }
+}
+
+// Runs `work` on every model, `jobs` at a time, with a progress line on stderr.
+template <class Work>
+std::vector<Model_result> for_each_model(const std::vector<int>& models, std::size_t jobs, Work work)
+{
+  std::vector<Model_result> results(models.size());
+  std::atomic<std::size_t> next(0);
+  std::mutex progress_mutex;
+  std::size_t done = 0, failed = 0;
+  const double start = psb::wall_seconds();
+  const bool tty = ::isatty(2) != 0;
+  auto worker = [&] {
+    for(std::size_t i; (i = next++) < models.size();)
+    {
+      work(models[i], results[i]);
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      if(!results[i].problems.empty())
+        ++failed;
+      std::cerr << (tty ? "\r" : "") << "[" << done << "/" << models.size() << "] model " << models[i] << " ("
+                << psb::category_of(models[i]) << "), " << failed << " with problems, "
+                << psb::format(psb::wall_seconds() - start, 1) << " s" << (tty ? "   " : "\n") << std::flush;
+    }
+  };
+  std::vector<std::thread> threads;
+  for(std::size_t t = 1; t < jobs && t < models.size(); ++t)
+    threads.emplace_back(worker);
+  worker();
+  for(std::thread& t : threads)
+    t.join();
+  if(tty)
+    std::cerr << "\n";
+  return results;
+}
+
+std::vector<int> selected_models(const psb::Dataset& data, const Arguments& args)
+{
+  std::vector<int> models = data.models();
+  if(args.has("--ids"))
+  {
+    const std::vector<int> wanted = psb::parse_ids(args.get("--ids", ""));
+    // Requested ids without a mesh stay in the list so that they are reported.
+    models = wanted;
+  }
+  if(models.empty())
+    throw std::runtime_error(data.root().string() + ": no model selected");
+  return models;
+}
+
+std::string command_line(int argc, char** argv)
+{
+  std::string s = "psb_benchmark";
+  for(int i = 1; i < argc; ++i)
+    s += std::string(" ") + argv[i];
+  return s;
+}
+
+void print_problems(std::ostream& out, const std::vector<Model_result>& results)
+{
+  std::size_t models_with_problems = 0, problems = 0;
+  for(const Model_result& r : results)
+  {
+    if(!r.problems.empty())
+      ++models_with_problems;
+    problems += r.problems.size();
+  }
+  out << "\nProblems: " << problems << " in " << models_with_problems << " of " << results.size() << " models.\n";
+  for(const Model_result& r : results)
+    for(const std::string& p : r.problems)
+      out << "- model " << r.model << ": " << p << "\n";
+}
+
+int run(const Arguments& args, const std::string& command)
+{
+  if(!args.positional().empty())
+    throw Usage_error("run takes no positional argument");
+  if(!args.has("--data"))
+    throw Usage_error("run needs --data DIR");
+  const psb::Dataset data(args.get("--data", ""));
+  const std::vector<Run_method> methods = parse_methods(args.get("--methods", "sdf,sdf-k,none"));
+  const std::size_t jobs = args.get_count("--jobs", 1, 1);
+  const std::filesystem::path out = args.get("--out", "psb_results");
+  const std::vector<int> models = selected_models(data, args);
+  psb::cpu_clock() = jobs > 1 ? psb::Cpu_clock::thread : psb::Cpu_clock::process;
+
+  const double wall0 = psb::wall_seconds();
+  const std::vector<Model_result> results = for_each_model(
+    models, jobs, [&](int model, Model_result& r) { run_model(data, model, methods, out, r); });
+  const double wall = psb::wall_seconds() - wall0;
+
+  // Mean over models, overall and per category, per method.
+  // Categories of the models that loaded; a method failing on all of them shows "-".
+  std::vector<std::string> categories;
+  for(const Model_result& r : results)
+    if(r.ok && std::find(categories.begin(), categories.end(), psb::category_of(r.model)) == categories.end())
+      categories.push_back(psb::category_of(r.model));
+  std::vector<psb::Score_mean> overall(methods.size());
+  std::vector<std::map<std::string, psb::Score_mean>> by_category(methods.size());
+  for(const Model_result& r : results)
+    for(std::size_t i = 0; i < methods.size(); ++i)
+      if(r.methods[i].ok)
+      {
+        overall[i].add(r.methods[i].scores);
+        by_category[i][psb::category_of(r.model)].add(r.methods[i].scores);
+      }
+
+  std::ostringstream report;
+  report << "# Princeton Segmentation Benchmark\n\nCommand: `" << command << "`\n\n"
+         << models.size() << " models, " << jobs << " job(s), " << psb::format(wall, 1)
+         << " s wall. Each number is the mean over models of the mean over the model's human\n"
+         << "segmentations (CD over the defined values); lower is better. 1-RI is exact,\n"
+         << "1-RI (bench) divides by n*floor((n-1)/2) as the benchmark's program does.\n\n## Overall\n\n";
+  psb::Table summary(psb::score_header("method"));
+  for(std::size_t i = 0; i < methods.size(); ++i)
+    summary.add_row(psb::score_row(methods[i].name, overall[i]));
+  summary.print(report);
+  report << "\n## Per category\n\n";
+  psb::Table per_category(psb::score_header("category / method"));
+  for(const std::string& c : categories)
+    for(std::size_t i = 0; i < methods.size(); ++i)
+      per_category.add_row(psb::score_row(c + " / " + methods[i].name, by_category[i][c]));
+  per_category.print(report);
+
+  report << "\n## Per model: segments, wall and CPU seconds (total)\n\n";
+  std::vector<std::string> header = {"model", "category", "faces"};
+  for(const Run_method& m : methods)
+    for(const char* column : {" segs", " wall", " cpu"})
+      header.push_back(m.name + column);
+  psb::Table timing(header);
+  std::vector<double> wall_sum(methods.size(), 0.), cpu_sum(methods.size(), 0.);
+  for(const Model_result& r : results)
+  {
+    std::vector<std::string> row = {std::to_string(r.model), psb::category_of(r.model), std::to_string(r.faces)};
+    for(std::size_t i = 0; i < methods.size(); ++i)
+    {
+      const Method_result& m = r.methods[i];
+      double w = 0, c = 0;
+      for(const psb::Phase& p : m.timings.phases())
+        if(p.name == "total")
+        {
+          w = p.wall;
+          c = p.cpu;
+        }
+      wall_sum[i] += w;
+      cpu_sum[i] += c;
+      row.push_back(m.ok ? std::to_string(m.segments) : "fail");
+      row.push_back(m.ok ? psb::format(w, 2) : "-");
+      row.push_back(m.ok ? psb::format(c, 2) : "-");
+    }
+    timing.add_row(row);
+  }
+  std::vector<std::string> total_row = {"total", "", ""};
+  for(std::size_t i = 0; i < methods.size(); ++i)
+  {
+    total_row.push_back("");
+    total_row.push_back(psb::format(wall_sum[i], 1));
+    total_row.push_back(psb::format(cpu_sum[i], 1));
+  }
+  timing.add_row(total_row);
+  timing.print(report);
+  print_problems(report, results);
+  std::cout << report.str();
+
+  psb::write_file_atomically(out / "results.md", [&](std::ostream& o) { o << report.str(); });
+  psb::write_file_atomically(out / "results.csv", [&](std::ostream& o) {
+    o << "model,category,method,status,faces,humans,target,segments,cd";
+    for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+      o << "," << psb::metric_key(m);
+    o << ",wall_total,cpu_total,message\n";
+    for(const Model_result& r : results)
+      for(std::size_t i = 0; i < methods.size(); ++i)
+      {
+        const Method_result& m = r.methods[i];
+        o << r.model << "," << psb::category_of(r.model) << "," << methods[i].name << ","
+          << (m.ok ? "ok" : "error") << "," << r.faces << "," << r.humans << "," << m.target << ","
+          << m.segments << "," << (m.ok ? psb::csv_number(m.scores.cd) : "");
+        for(int k = 0; k < psb::NUMBER_OF_METRICS; ++k)
+          o << "," << (m.ok ? psb::csv_number(m.scores.value[k]) : "");
+        double w = 0, c = 0;
+        for(const psb::Phase& p : m.timings.phases())
+          if(p.name == "total")
+          {
+            w = p.wall;
+            c = p.cpu;
+          }
+        o << "," << psb::csv_number(w) << "," << psb::csv_number(c) << "," << psb::csv_field(m.message) << "\n";
+      }
+  });
+  psb::write_file_atomically(out / "timings.csv", [&](std::ostream& o) {
+    o << "model,method,phase,wall,cpu\n";
+    for(const Model_result& r : results)
+      for(std::size_t i = 0; i < methods.size(); ++i)
+        for(const psb::Phase& p : r.methods[i].timings.phases())
+          o << r.model << "," << methods[i].name << "," << psb::csv_field(p.name) << "," << psb::csv_number(p.wall)
+            << "," << psb::csv_number(p.cpu) << "\n";
+  });
+  psb::write_file_atomically(out / "summary.csv", [&](std::ostream& o) {
+    o << "method,category,models,cd_models,cd";
+    for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+      o << "," << psb::metric_key(m);
+    o << "\n";
+    for(std::size_t i = 0; i < methods.size(); ++i)
+    {
+      auto line = [&](const std::string& category, const psb::Score_mean& mean) {
+        const psb::Scores s = mean.mean();
+        o << methods[i].name << "," << category << "," << mean.count() << "," << mean.cd_count() << ","
+          << psb::csv_number(s.cd);
+        for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+          o << "," << (mean.count() ? psb::csv_number(s.value[m]) : "");
+        o << "\n";
+      };
+      line("all", overall[i]);
+      for(const std::string& c : categories)
+        line(c, by_category[i][c]);
+    }
+  });
+  std::cerr << "results in " << out.string() << "/ (results.md, results.csv, summary.csv, timings.csv, seg/)\n";
+  return 0;
+}
+
+int human(const Arguments& args, const std::string& command)
+{
+  if(!args.positional().empty())
+    throw Usage_error("human takes no positional argument");
+  if(!args.has("--data"))
+    throw Usage_error("human needs --data DIR");
+  const psb::Dataset data(args.get("--data", ""));
+  const std::size_t jobs = args.get_count("--jobs", 1, 1);
+  const std::vector<int> models = selected_models(data, args);
+
+  const double wall0 = psb::wall_seconds();
+  const std::vector<Model_result> results =
+    for_each_model(models, jobs, [&](int model, Model_result& r) { human_model(data, model, r); });
+  const double wall = psb::wall_seconds() - wall0;
+
+  std::vector<std::string> categories;
+  psb::Score_mean overall;
+  std::map<std::string, psb::Score_mean> by_category;
+  for(const Model_result& r : results)
+    if(r.ok)
+    {
+      const std::string c = psb::category_of(r.model);
+      if(std::find(categories.begin(), categories.end(), c) == categories.end())
+        categories.push_back(c);
+      overall.add(r.human.mean());
+      by_category[c].add(r.human.mean());
+    }
+
+  std::ostringstream report;
+  report << "# Human segmentations against each other\n\nCommand: `" << command << "`\n\n"
+         << models.size() << " models, " << psb::format(wall, 1)
+         << " s wall. Per model: mean over the ordered pairs of distinct human segmentations;\n"
+         << "then mean over models.\n\n";
+  psb::Table table(psb::score_header("category"));
+  table.add_row(psb::score_row("Overall", overall));
+  for(const std::string& c : categories)
+    table.add_row(psb::score_row(c, by_category[c]));
+  table.print(report);
+  print_problems(report, results);
+  std::cout << report.str();
+  if(args.has("--out"))
+  {
+    const std::filesystem::path out = args.get("--out", "");
+    psb::write_file_atomically(out / "human.md", [&](std::ostream& o) { o << report.str(); });
+    psb::write_file_atomically(out / "human.csv", [&](std::ostream& o) {
+      o << "model,category,status,humans,cd";
+      for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+        o << "," << psb::metric_key(m);
+      o << ",message\n";
+      for(const Model_result& r : results)
+      {
+        const psb::Scores s = r.human.mean();
+        o << r.model << "," << psb::category_of(r.model) << "," << (r.ok ? "ok" : "error") << "," << r.humans
+          << "," << (r.ok ? psb::csv_number(s.cd) : "");
+        for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+          o << "," << (r.ok ? psb::csv_number(s.value[m]) : "");
+        std::string message;
+        for(const std::string& p : r.problems)
+          message += (message.empty() ? "" : "; ") + p;
+        o << "," << psb::csv_field(message) << "\n";
+      }
+    });
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    if(argc < 2)
+      throw Usage_error("no sub-command");
+    const std::string command = argv[1];
+    if(command == "evaluate")
+      return evaluate(Arguments(argc, argv, 2, {}));
+    if(command == "segment")
+      return segment(Arguments(argc, argv, 2, {"--method", "--segments"}));
+    if(command == "run")
+      return run(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--jobs", "--out"}),
+                 command_line(argc, argv));
+    if(command == "human")
+      return human(Arguments(argc, argv, 2, {"--data", "--ids", "--jobs", "--out"}), command_line(argc, argv));
+    if(command == "--help" || command == "-h" || command == "help")
+    {
+      std::cout << usage_text;
+      return 0;
+    }
+    throw Usage_error("unknown sub-command '" + command + "'");
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "psb_benchmark: " << e.what() << "\n\n" << usage_text;
+    return 2;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "psb_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+}
