@@ -30,7 +30,7 @@ double boundary_strength(const Mesh_arrays& mesh, const FaceRange& faces, const 
   double sum = 0;
   std::size_t count = 0;
   for(std::size_t f : faces)
-    for(std::size_t g : mesh.face_neighbors[f])
+    for(Index g : mesh.face_neighbors[f])
       if(g != no_index && !contains(g))
       {
         sum += edge_strength(mesh, f, g);

@@ -11,12 +11,11 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -39,13 +38,15 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
 inline double squared_distance(const Vec3& a, const Vec3& b) { const Vec3 d = a - b; return dot(d, d); }
 inline double distance(const Vec3& a, const Vec3& b) { return std::sqrt(squared_distance(a, b)); }
 
-constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
+// 32-bit indices: half the memory traffic of std::size_t, for meshes of up to 4 billion elements.
+using Index = std::uint32_t;
+constexpr Index no_index = (std::numeric_limits<Index>::max)();
 
 // Compressed rows: the items of row i are items[offsets[i]] .. items[offsets[i+1]-1].
 struct Compressed_rows
 {
-  std::vector<std::size_t> offsets;
-  std::vector<std::size_t> items;
+  std::vector<Index> offsets;
+  std::vector<Index> items;
 
   std::size_t begin(std::size_t i) const { return offsets[i]; }
   std::size_t end(std::size_t i) const { return offsets[i + 1]; }
@@ -61,10 +62,10 @@ struct Mesh_arrays
   std::size_t number_of_vertices = 0;
   std::size_t number_of_faces = 0;
   std::vector<Vec3> points;
-  std::vector<std::array<std::size_t, 3>> face_vertices;
+  std::vector<std::array<Index, 3>> face_vertices;
   // face_neighbors[f][j]: the face across the edge (face_vertices[f][j], face_vertices[f][(j+1)%3]),
   // no_index on a border edge.
-  std::vector<std::array<std::size_t, 3>> face_neighbors;
+  std::vector<std::array<Index, 3>> face_neighbors;
   std::vector<Vec3> face_normals;   // unit length, or zero for a degenerate face
   std::vector<Vec3> vertex_normals; // unit length, or zero for an isolated vertex
   std::vector<double> face_areas;
@@ -88,7 +89,6 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  namespace PMP = CGAL::Polygon_mesh_processing;
 
   check_triangle_mesh(tm, function_name);
 
@@ -99,11 +99,12 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
                                    get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = get_initialized_vertex_index_map(tm, np);
   const auto fim = get_initialized_face_index_map(tm, np);
-  const auto geometry = CGAL::parameters::vertex_point_map(vpm).geom_traits(gt);
 
   Mesh_arrays m;
   m.number_of_vertices = num_vertices(tm);
   m.number_of_faces = num_faces(tm);
+  if(num_halfedges(tm) >= no_index)
+    throw std::invalid_argument(std::string(function_name) + ": the mesh has too many elements (at most 2^32 - 1 halfedges)");
   m.points.resize(m.number_of_vertices);
   m.vertex_normals.assign(m.number_of_vertices, Vec3{0, 0, 0});
   for(auto v : vertices(tm))
@@ -120,28 +121,35 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   m.face_neighbors.resize(m.number_of_faces);
   m.face_normals.resize(m.number_of_faces);
   m.face_areas.resize(m.number_of_faces);
+  const auto cross_product = gt.construct_cross_product_vector_3_object();
+  const auto vector = gt.construct_vector_3_object();
   for(auto f : faces(tm))
   {
     const std::size_t fi = get(fim, f);
     int j = 0;
     for(auto h : halfedges_around_face(halfedge(f, tm), tm))
     {
-      m.face_vertices[fi][j] = get(vim, source(h, tm));
+      m.face_vertices[fi][j] = Index(get(vim, source(h, tm)));
       const auto g = face(opposite(h, tm), tm);
-      m.face_neighbors[fi][j] = (g == boost::graph_traits<TriangleMesh>::null_face()) ? no_index : get(fim, g);
+      m.face_neighbors[fi][j] = (g == boost::graph_traits<TriangleMesh>::null_face()) ? no_index : Index(get(fim, g));
       ++j;
     }
-    const auto n = PMP::compute_face_normal(f, tm, geometry);
-    m.face_normals[fi] = Vec3{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
-    m.face_areas[fi] = CGAL::to_double(PMP::face_area(f, tm, geometry));
+    // One cross product gives both the normal and the area of a triangle: cheaper than
+    // PMP::compute_face_normal() plus PMP::face_area(), which this loop would call for
+    // every face of meshes with millions of them.
+    const auto h = halfedge(f, tm);
+    const auto& p = get(vpm, source(h, tm));
+    const auto n = cross_product(vector(p, get(vpm, target(h, tm))), vector(p, get(vpm, target(next(h, tm), tm))));
+    const Vec3 nd{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
+    const double length = std::sqrt(dot(nd, nd));
+    m.face_areas[fi] = 0.5 * length;
+    m.face_normals[fi] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
     m.total_area += m.face_areas[fi];
   }
 
-  // Area-weighted vertex normals; computed from the face normals above rather than
-  // with PMP::compute_vertex_normal, whose angle weighting divides by zero-length
-  // edges of degenerate faces.
+  // Area-weighted vertex normals, from the face normals above: degenerate faces add nothing.
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
-    for(std::size_t v : m.face_vertices[f])
+    for(Index v : m.face_vertices[f])
       m.vertex_normals[v] = m.vertex_normals[v] + m.face_areas[f] * m.face_normals[f];
   for(Vec3& n : m.vertex_normals)
   {
@@ -175,12 +183,12 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
     const std::size_t vi = get(vim, v);
     if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
       continue;
-    std::size_t nn = m.vertex_neighbors.offsets[vi], nf = m.vertex_faces.offsets[vi];
+    Index nn = m.vertex_neighbors.offsets[vi], nf = m.vertex_faces.offsets[vi];
     for(auto h : halfedges_around_target(halfedge(v, tm), tm))
     {
-      m.vertex_neighbors.items[nn++] = get(vim, source(h, tm));
+      m.vertex_neighbors.items[nn++] = Index(get(vim, source(h, tm)));
       if(!is_border(h, tm))
-        m.vertex_faces.items[nf++] = get(fim, face(h, tm));
+        m.vertex_faces.items[nf++] = Index(get(fim, face(h, tm)));
     }
   }
   return m;

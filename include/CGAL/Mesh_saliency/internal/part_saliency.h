@@ -110,7 +110,7 @@ private:
   // boundary edge when f joins, an edge to a face outside becomes one.
   void edge_changes(std::size_t f, int sign, double& sum, long long& count) const
   {
-    for(std::size_t g : mesh_.face_neighbors[f])
+    for(Index g : mesh_.face_neighbors[f])
     {
       if(g == no_index || g == f)
         continue;

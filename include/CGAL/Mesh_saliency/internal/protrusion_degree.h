@@ -19,7 +19,7 @@ inline Vec3 crown_centroid(const K_ring& ring, std::size_t i)
 {
   const auto& points = ring.mesh().points;
   Vec3 c{0, 0, 0};
-  for(const std::size_t* u = ring.crown_begin(i); u != ring.crown_end(i); ++u)
+  for(const Index* u = ring.crown_begin(i); u != ring.crown_end(i); ++u)
     c = c + points[*u];
   return (1.0 / double(ring.crown_end(i) - ring.crown_begin(i))) * c;
 }
@@ -32,17 +32,17 @@ inline double crown_diameter(const K_ring& ring, std::size_t i, const Vec3& cent
 {
   const auto& points = ring.mesh().points;
   auto farthest_from = [&](const Vec3& q) {
-    std::size_t best = *ring.crown_begin(i);
+    Index best = *ring.crown_begin(i);
     double best_d = -1;
-    for(const std::size_t* u = ring.crown_begin(i); u != ring.crown_end(i); ++u)
+    for(const Index* u = ring.crown_begin(i); u != ring.crown_end(i); ++u)
     {
       const double d = squared_distance(points[*u], q);
       if(d > best_d) { best_d = d; best = *u; }
     }
     return best;
   };
-  const std::size_t a = farthest_from(centroid);
-  const std::size_t b = farthest_from(points[a]);
+  const Index a = farthest_from(centroid);
+  const Index b = farthest_from(points[a]);
   return distance(points[a], points[b]);
 }
 

@@ -69,7 +69,7 @@ public:
     faces_.clear();
     touches_border_ = false;
 
-    vertices_.push_back(v);
+    vertices_.push_back(Index(v));
     visited_vertices_.insert(v);
     crown_begin_.push_back(0);
     for(unsigned depth = 0; depth < k; ++depth)
@@ -77,19 +77,19 @@ public:
       const std::size_t level_begin = crown_begin_.back(), level_end = vertices_.size();
       for(std::size_t i = level_begin; i < level_end; ++i)
       {
-        const std::size_t u = vertices_[i];
+        const Index u = vertices_[i];
         // a manifold vertex has as many faces as neighbours unless it lies on a border
         if(mesh_.vertex_neighbors.size(u) != mesh_.vertex_faces.size(u))
           touches_border_ = true;
         for(std::size_t j = mesh_.vertex_neighbors.begin(u); j < mesh_.vertex_neighbors.end(u); ++j)
         {
-          const std::size_t w = mesh_.vertex_neighbors.items[j];
+          const Index w = mesh_.vertex_neighbors.items[j];
           if(visited_vertices_.insert(w))
             vertices_.push_back(w);
         }
         for(std::size_t j = mesh_.vertex_faces.begin(u); j < mesh_.vertex_faces.end(u); ++j)
         {
-          const std::size_t f = mesh_.vertex_faces.items[j];
+          const Index f = mesh_.vertex_faces.items[j];
           if(ring_faces_.insert(f))
             faces_.push_back(f);
         }
@@ -102,12 +102,12 @@ public:
 
   // Number of crowns C_0 .. C_K collected; K = number_of_crowns() - 1 <= k.
   std::size_t number_of_crowns() const { return crown_begin_.size(); }
-  const std::size_t* crown_begin(std::size_t i) const { return vertices_.data() + crown_begin_[i]; }
-  const std::size_t* crown_end(std::size_t i) const
+  const Index* crown_begin(std::size_t i) const { return vertices_.data() + crown_begin_[i]; }
+  const Index* crown_end(std::size_t i) const
   {
     return vertices_.data() + (i + 1 < crown_begin_.size() ? crown_begin_[i + 1] : vertices_.size());
   }
-  const std::vector<std::size_t>& faces() const { return faces_; }
+  const std::vector<Index>& faces() const { return faces_; }
   bool contains_face(std::size_t f) const { return ring_faces_.contains(f); }
   // Whether a vertex at distance < k lies on a border of the mesh (the ring is cut open).
   bool touches_border() const { return touches_border_; }
@@ -117,9 +117,9 @@ private:
   const Mesh_arrays& mesh_;
   Stamped_set visited_vertices_;
   Stamped_set ring_faces_;
-  std::vector<std::size_t> vertices_;    // in BFS order, crown after crown
+  std::vector<Index> vertices_;          // in BFS order, crown after crown
   std::vector<std::size_t> crown_begin_; // start of each crown in vertices_
-  std::vector<std::size_t> faces_;
+  std::vector<Index> faces_;
   bool touches_border_ = false;
 };
 
