@@ -6,3 +6,4 @@ function(mesh_saliency_example name)
 endfunction()
 
 mesh_saliency_example(vertex_saliency_example)
+mesh_saliency_example(segmentation_example)

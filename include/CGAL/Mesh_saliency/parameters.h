@@ -29,7 +29,6 @@ enum number_of_segments_t { number_of_segments };
 enum effective_area_weight_t { effective_area_weight };
 enum fuzzy_region_depth_t { fuzzy_region_depth };
 enum maximum_iteration_depth_t { maximum_iteration_depth };
-enum segmentation_variant_t { segmentation_variant };
 } // namespace internal_np
 /// \endcond
 
@@ -89,8 +88,6 @@ CGAL_MESH_SALIENCY_NAMED_PARAMETER(effective_area_weight)
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(fuzzy_region_depth)
 /// Maximum number of grow-and-cut iterations.
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(maximum_iteration_depth)
-/// The variant of the segmentation pipeline (see `CGAL::Mesh_saliency::Segmentation_variant`).
-CGAL_MESH_SALIENCY_NAMED_PARAMETER(segmentation_variant)
 
 #undef CGAL_MESH_SALIENCY_NAMED_PARAMETER
 

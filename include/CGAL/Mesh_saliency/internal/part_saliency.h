@@ -80,6 +80,18 @@ public:
   void insert(std::size_t f) { apply(f, +1); }
   void remove(std::size_t f) { apply(f, -1); }
 
+  // Empties the part, given its faces: O(|faces|), so one state serves many parts in turn.
+  template <class FaceRange>
+  void clear(const FaceRange& faces)
+  {
+    for(auto f : faces)
+      in_part_[f] = 0;
+    size_ = 0;
+    area_ = relative_size_ = boundary_sum_ = 0;
+    boundary_count_ = 0;
+    vector_area_ = Vec3{0, 0, 0};
+  }
+
   double protrusion_degree() const { return protrusion_of(vector_area_, area_); }
   double relative_size() const { return std::clamp(relative_size_, 0.0, 1.0); }
   double boundary_strength() const { return boundary_count_ > 0 ? boundary_sum_ / double(boundary_count_) : 0.0; }

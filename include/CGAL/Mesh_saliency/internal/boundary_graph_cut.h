@@ -1,0 +1,224 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_BOUNDARY_GRAPH_CUT_H
+#define CGAL_MESH_SALIENCY_INTERNAL_BOUNDARY_GRAPH_CUT_H
+
+#include <CGAL/Mesh_saliency/internal/dual_graph.h>
+#include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+// Shared edge of faces f and g: its length and whether the surface folds inwards there.
+struct Edge_geometry
+{
+  double length = 0;
+  bool concave = false;
+  double one_minus_cos = 0; // 1 - cos of the dihedral angle between the face normals
+};
+
+inline Edge_geometry edge_geometry(const Mesh_arrays& mesh, Index f, int side)
+{
+  const Index g = mesh.face_neighbors[f][side];
+  const auto& fv = mesh.face_vertices[f];
+  const Index a = fv[side], b = fv[(side + 1) % 3];
+  Edge_geometry e;
+  e.length = distance(mesh.points[a], mesh.points[b]);
+  e.one_minus_cos = std::max(0.0, 1.0 - dot(mesh.face_normals[f], mesh.face_normals[g]));
+  for(Index c : mesh.face_vertices[g])
+    if(c != a && c != b)
+      e.concave = dot(mesh.face_normals[f], mesh.points[c] - mesh.points[a]) > 0;
+  return e;
+}
+
+// Minimum s-t cut by Boost.Graph's Boykov-Kolmogorov max-flow on a compressed sparse row
+// graph. Arcs 2i and 2i+1 must be each other's reverse. Returns, per node, whether it lies
+// on the source side of the cut.
+inline std::vector<bool> minimum_cut_source_side(const std::vector<std::pair<std::size_t, std::size_t>>& arcs,
+                                                 const std::vector<double>& capacity, std::size_t number_of_nodes,
+                                                 std::size_t source, std::size_t sink)
+{
+  struct Arc_id { std::size_t id; };
+  using Flow_graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Arc_id>;
+  using Edge = boost::graph_traits<Flow_graph>::edge_descriptor;
+  std::vector<Arc_id> ids(arcs.size());
+  for(std::size_t i = 0; i < arcs.size(); ++i) ids[i].id = i;
+  const Flow_graph graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), ids.begin(), number_of_nodes);
+
+  const std::size_t m = num_edges(graph);
+  std::vector<Edge> edge_of_arc(m);
+  for(const Edge& e : boost::make_iterator_range(edges(graph)))
+    edge_of_arc[graph[e].id] = e;
+  std::vector<double> edge_capacity(m), residual(m);
+  std::vector<Edge> reverse(m);
+  const auto edge_index = get(boost::edge_index, graph);
+  for(const Edge& e : boost::make_iterator_range(edges(graph)))
+  {
+    edge_capacity[get(edge_index, e)] = capacity[graph[e].id];
+    reverse[get(edge_index, e)] = edge_of_arc[graph[e].id ^ 1];
+  }
+  std::vector<boost::default_color_type> color(number_of_nodes);
+  std::vector<Edge> predecessor(number_of_nodes);
+  std::vector<long> distance(number_of_nodes);
+  const auto vertex_index = get(boost::vertex_index, graph);
+  boost::boykov_kolmogorov_max_flow(graph, boost::make_iterator_property_map(edge_capacity.begin(), edge_index),
+                                    boost::make_iterator_property_map(residual.begin(), edge_index),
+                                    boost::make_iterator_property_map(reverse.begin(), edge_index),
+                                    boost::make_iterator_property_map(predecessor.begin(), vertex_index),
+                                    boost::make_iterator_property_map(color.begin(), vertex_index),
+                                    boost::make_iterator_property_map(distance.begin(), vertex_index), vertex_index,
+                                    source, sink);
+  // Boykov-Kolmogorov colours the source tree black
+  std::vector<bool> source_side(number_of_nodes);
+  for(std::size_t v = 0; v < number_of_nodes; ++v)
+    source_side[v] = (color[v] == boost::black_color);
+  return source_side;
+}
+
+struct Graph_cut_settings
+{
+  unsigned fuzzy_region_depth = 4;
+  // Katz and Tal's angular distance eta (1 - cos): eta = 1 on concave edges, smaller on convex
+  // ones, so that cuts follow concave creases (the minima rule).
+  double convex_eta = 0.1;
+};
+
+// Boundary smoothing (paper §5.3.1, after Katz and Tal 2003). The fuzzy region is the set
+// of available faces within `fuzzy_region_depth` face rings of the part boundary, on both
+// sides. The faces just beyond it are the terminals: source inside the part, sink outside.
+// A minimum cut of the fuzzy region's dual graph (Boost.Graph's Boykov-Kolmogorov max-flow),
+// with capacity length(e) / (1 + d(e) / mean d) and d(e) = eta (1 - cos dihedral), decides the
+// new boundary: short, and along concave edges. Returns the part after the cut, reduced to
+// its connected component that holds the source terminals; the part is returned unchanged
+// when it or the outside is too thin to have terminals.
+template <class Available>
+std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_graph& graph, Face_workspace& workspace,
+                                        const std::vector<Index>& part, std::vector<char>& in_part,
+                                        const Available& available, const Graph_cut_settings& settings)
+{
+  const Index depth_limit = Index(std::max(1u, settings.fuzzy_region_depth));
+  std::vector<Index> inner_boundary, outer_boundary;
+  workspace.mark.clear();
+  for(Index f : part)
+    for(Index g : mesh.face_neighbors[f])
+      if(g != no_index && !in_part[g] && available(g))
+      {
+        if(workspace.mark.insert(f)) inner_boundary.push_back(f);
+        if(workspace.mark.insert(g)) outer_boundary.push_back(g);
+      }
+  if(inner_boundary.empty())
+    return part;
+
+  // fuzzy faces and terminals, by breadth-first depth from the boundary on each side
+  enum Role : char { NONE = 0, FUZZY, SOURCE, SINK };
+  std::unordered_map<Index, Index> node_of; // fuzzy face -> node in the flow graph
+  std::vector<Index> fuzzy;
+  std::vector<std::pair<Index, Role>> roles;
+  auto collect = [&](const std::vector<Index>& start, bool inside) {
+    std::vector<std::pair<Index, Index>> reached;
+    Index deepest = 0;
+    visit_faces(
+        graph, workspace, start, [](Index) { return true; },
+        [&](Index g) { return available(g) && bool(in_part[g]) == inside; },
+        [&](Index f, Index d) {
+          reached.emplace_back(f, d);
+          deepest = std::max(deepest, d);
+        },
+        depth_limit);
+    // A side thinner than the fuzzy depth: its deepest ring becomes the terminal.
+    const Index terminal_depth = std::min(depth_limit, deepest);
+    std::size_t terminals = 0;
+    for(const auto& [f, d] : reached)
+    {
+      const bool terminal = (d == terminal_depth);
+      terminals += terminal;
+      roles.emplace_back(f, terminal ? (inside ? SOURCE : SINK) : FUZZY);
+    }
+    return terminal_depth > 0 && terminals > 0;
+  };
+  if(!collect(inner_boundary, true) || outer_boundary.empty() || !collect(outer_boundary, false))
+    return part;
+
+  std::unordered_map<Index, Role> role_of(roles.begin(), roles.end());
+  for(const auto& [f, role] : roles)
+    if(role == FUZZY && node_of.emplace(f, Index(fuzzy.size())).second)
+      fuzzy.push_back(f);
+
+  const std::size_t source_node = fuzzy.size(), sink_node = fuzzy.size() + 1;
+  struct Arc { std::size_t u, v; Edge_geometry e; };
+  std::vector<Arc> arcs;
+  double distance_sum = 0;
+  for(Index f : fuzzy)
+    for(int side = 0; side < 3; ++side)
+    {
+      const Index g = mesh.face_neighbors[f][side];
+      if(g == no_index) continue;
+      const auto it = role_of.find(g);
+      if(it == role_of.end()) continue;
+      if(it->second == FUZZY && g < f) continue; // each fuzzy-fuzzy edge once
+      const std::size_t v = it->second == FUZZY ? node_of[g] : (it->second == SOURCE ? source_node : sink_node);
+      arcs.push_back({node_of[f], v, edge_geometry(mesh, f, side)});
+      distance_sum += (arcs.back().e.concave ? 1.0 : settings.convex_eta) * arcs.back().e.one_minus_cos;
+    }
+  const double mean_distance = arcs.empty() ? 0.0 : distance_sum / double(arcs.size());
+  // arcs 2i and 2i+1 are each other's reverse
+  std::vector<std::pair<std::size_t, std::size_t>> flow_arcs;
+  std::vector<double> arc_capacity;
+  for(const Arc& a : arcs)
+  {
+    const double d = (a.e.concave ? 1.0 : settings.convex_eta) * a.e.one_minus_cos;
+    const double c = a.e.length / (1.0 + (mean_distance > 0 ? d / mean_distance : 0.0));
+    const std::size_t from = (a.v == source_node) ? a.v : a.u, to = (a.v == source_node) ? a.u : a.v;
+    const bool terminal = (a.v == source_node || a.v == sink_node);
+    flow_arcs.emplace_back(from, to);
+    arc_capacity.push_back(c);
+    flow_arcs.emplace_back(to, from);
+    arc_capacity.push_back(terminal ? 0.0 : c);
+  }
+  const std::vector<bool> in_source_side = minimum_cut_source_side(flow_arcs, arc_capacity, fuzzy.size() + 2,
+                                                                    source_node, sink_node);
+  // new part: the faces beyond the fuzzy region inside, plus the fuzzy faces on the source side
+  for(Index f : fuzzy)
+    in_part[f] = in_source_side[node_of[f]];
+  // keep the largest connected piece that holds source terminals; the rest goes back outside
+  std::vector<Index> kept, piece;
+  workspace.mark.clear();
+  for(const auto& [f, role] : roles)
+  {
+    if(role != SOURCE || workspace.mark.contains(f))
+      continue;
+    piece.clear();
+    visit_faces(
+        graph, workspace, std::vector<Index>{f}, [](Index) { return true; },
+        [&](Index g) { return bool(in_part[g]); },
+        [&](Index g, Index) {
+          workspace.mark.insert(g);
+          piece.push_back(g);
+        });
+    if(piece.size() > kept.size())
+      kept.swap(piece);
+  }
+  for(Index f : part) in_part[f] = 0;
+  for(Index f : fuzzy) in_part[f] = 0;
+  for(Index f : kept) in_part[f] = 1;
+  return kept;
+}
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_BOUNDARY_GRAPH_CUT_H

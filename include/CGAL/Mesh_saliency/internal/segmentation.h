@@ -1,0 +1,288 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_SEGMENTATION_H
+#define CGAL_MESH_SALIENCY_INTERNAL_SEGMENTATION_H
+
+#include <CGAL/Mesh_saliency/internal/boundary_graph_cut.h>
+#include <CGAL/Mesh_saliency/internal/dual_graph.h>
+#include <CGAL/Mesh_saliency/internal/opposite_features.h>
+#include <CGAL/Mesh_saliency/internal/part_saliency.h>
+#include <CGAL/Mesh_saliency/internal/region_growing.h>
+#include <CGAL/Mesh_saliency/internal/salient_features.h>
+#include <CGAL/Mesh_saliency/internal/vertex_saliency.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+struct Segmentation_settings
+{
+  double saliency_threshold = 0.3;       // S_T
+  double minimum_part_size = 0.01;       // PR_min
+  std::size_t maximum_number_of_segments = 16;
+  std::size_t number_of_segments = 0;    // target; 0: automatic
+  double effective_area_weight = 0.5;    // delta
+  unsigned fuzzy_region_depth = 4;
+  std::size_t maximum_iteration_depth = 64;
+  Saliency_settings saliency;
+
+  void check(const char* function_name) const
+  {
+    auto fail = [&](const std::string& what) {
+      throw std::invalid_argument(std::string(function_name) + ": " + what);
+    };
+    if(!(saliency_threshold >= 0 && saliency_threshold < 1))
+      fail("saliency_threshold must lie in [0, 1)");
+    if(!(minimum_part_size >= 0 && minimum_part_size < 1))
+      fail("minimum_part_size must lie in [0, 1)");
+    if(maximum_number_of_segments < 1)
+      fail("maximum_number_of_segments must be at least 1");
+    if(!(effective_area_weight >= 0 && effective_area_weight <= 1))
+      fail("effective_area_weight must lie in [0, 1]");
+    if(fuzzy_region_depth < 1)
+      fail("fuzzy_region_depth must be at least 1");
+    if(maximum_iteration_depth < 1)
+      fail("maximum_iteration_depth must be at least 1");
+    saliency.check(function_name);
+  }
+};
+
+// Wall-clock seconds spent in each phase, for the benchmark driver.
+struct Segmentation_timings
+{
+  double features = 0, region_growing = 0, boundary_smoothing = 0, finishing = 0;
+};
+
+class Phase_clock
+{
+public:
+  explicit Phase_clock(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Phase_clock() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Per-face segment ids, and the segments' faces, with merging of a segment into a neighbour.
+class Segment_table
+{
+public:
+  Segment_table(const Mesh_arrays& mesh, std::vector<Index>& segment_of) : mesh_(mesh), segment_of_(segment_of) {}
+
+  std::size_t add(std::vector<Index> faces)
+  {
+    for(Index f : faces) segment_of_[f] = Index(faces_.size());
+    area_.push_back(0);
+    for(Index f : faces) area_.back() += mesh_.face_areas[f];
+    faces_.push_back(std::move(faces));
+    return faces_.size() - 1;
+  }
+  std::size_t size() const { return faces_.size(); }
+  std::size_t number_alive() const
+  {
+    return std::count_if(faces_.begin(), faces_.end(), [](const auto& f) { return !f.empty(); });
+  }
+  double area(std::size_t s) const { return area_[s]; }
+
+  // The neighbour sharing the longest boundary with segment s, or no_index.
+  Index best_neighbour(std::size_t s) const
+  {
+    std::map<Index, double> shared;
+    for(Index f : faces_[s])
+      for(int side = 0; side < 3; ++side)
+      {
+        const Index g = mesh_.face_neighbors[f][side];
+        if(g == no_index || segment_of_[g] == s || segment_of_[g] == no_index)
+          continue;
+        const auto& fv = mesh_.face_vertices[f];
+        shared[segment_of_[g]] += distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
+      }
+    Index best = no_index;
+    double best_length = -1;
+    for(const auto& [t, length] : shared)
+      if(length > best_length) { best_length = length; best = t; }
+    return best;
+  }
+
+  void merge_into(std::size_t s, std::size_t t)
+  {
+    for(Index f : faces_[s]) segment_of_[f] = Index(t);
+    faces_[t].insert(faces_[t].end(), faces_[s].begin(), faces_[s].end());
+    area_[t] += area_[s];
+    faces_[s].clear();
+    area_[s] = 0;
+  }
+
+  // Merges, smallest first, the segments below `minimum_area` and then as many as needed to
+  // have at most `maximum_count`, each into the neighbour with the longest shared boundary.
+  // A segment without neighbour (a whole connected component) is left alone.
+  void merge_small(double minimum_area, std::size_t maximum_count)
+  {
+    std::vector<char> isolated(faces_.size(), 0);
+    while(true)
+    {
+      std::size_t smallest = no_index;
+      for(std::size_t s = 0; s < faces_.size(); ++s)
+        if(!faces_[s].empty() && !isolated[s] && (smallest == no_index || area_[s] < area_[smallest]))
+          smallest = s;
+      if(smallest == no_index || (area_[smallest] >= minimum_area && number_alive() <= maximum_count))
+        return;
+      const Index t = best_neighbour(smallest);
+      if(t == no_index)
+        isolated[smallest] = 1;
+      else
+        merge_into(smallest, t);
+    }
+  }
+
+  // Renumbers the surviving segments 0..n-1 in their order of creation; returns n.
+  std::size_t compact()
+  {
+    std::vector<Index> new_id(faces_.size(), no_index);
+    Index next = 0;
+    for(std::size_t s = 0; s < faces_.size(); ++s)
+      if(!faces_[s].empty()) new_id[s] = next++;
+    for(Index& id : segment_of_)
+      if(id != no_index) id = new_id[id];
+    return next;
+  }
+
+private:
+  const Mesh_arrays& mesh_;
+  std::vector<Index>& segment_of_;
+  std::vector<std::vector<Index>> faces_;
+  std::vector<double> area_;
+};
+
+// The saliency-optimised segmentation (paper §5): salient features, fast opposite feature
+// selection, saliency-optimised region growing and minimum-cut boundary smoothing,
+// iterated on the unsegmented remainder until the segment budget, the iteration depth or
+// the features run out; the remainder's connected components are the last segments.
+// Writes segment_of[f] in [0, n) for every face and returns n.
+inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<double>& saliency,
+                                const Segmentation_settings& settings, std::vector<Index>& segment_of,
+                                Segmentation_timings* timings = nullptr)
+{
+  Segmentation_timings local_timings;
+  Segmentation_timings& time = timings ? *timings : local_timings;
+  const std::size_t n = mesh.number_of_faces;
+  segment_of.assign(n, no_index);
+  if(n == 0)
+    return 0;
+
+  const Dual_graph graph = make_dual_graph(mesh);
+  Face_workspace workspace(n);
+  const std::vector<double> relative_areas = relative_effective_areas(mesh, settings.effective_area_weight);
+  Part_saliency_state part(mesh, relative_areas, settings.saliency.part_weights());
+  std::vector<char> in_part(n, 0);
+  Segment_table segments(mesh, segment_of);
+
+  std::vector<Index> features;
+  {
+    Phase_clock clock(time.features);
+    features = salient_features(mesh, saliency, settings.saliency_threshold);
+  }
+
+  // Area-weighted centroid of the remainder, kept up to date as parts are taken out of it.
+  Vec3 moment{0, 0, 0};
+  double remaining_area = 0;
+  std::vector<Vec3> face_centroid(n);
+  for(std::size_t f = 0; f < n; ++f)
+  {
+    const auto& fv = mesh.face_vertices[f];
+    face_centroid[f] = (1.0 / 3.0) * (mesh.points[fv[0]] + mesh.points[fv[1]] + mesh.points[fv[2]]);
+    moment = moment + mesh.face_areas[f] * face_centroid[f];
+    remaining_area += mesh.face_areas[f];
+  }
+  std::size_t remaining_faces = n;
+  auto available = [&](Index f) { return segment_of[f] == no_index; };
+  auto vertex_is_free = [&](Index v) {
+    for(std::size_t j = mesh.vertex_faces.begin(v); j < mesh.vertex_faces.end(v); ++j)
+      if(!available(mesh.vertex_faces.items[j])) return false;
+    return mesh.vertex_faces.size(v) > 0;
+  };
+
+  const std::size_t budget = (settings.number_of_segments > 0 ? settings.number_of_segments
+                                                              : settings.maximum_number_of_segments);
+  std::vector<char> used(mesh.number_of_vertices, 0);
+  const Growth_settings growth{settings.minimum_part_size};
+  const Graph_cut_settings cut{settings.fuzzy_region_depth};
+  for(std::size_t iteration = 0; iteration < settings.maximum_iteration_depth && segments.size() + 1 < budget;
+      ++iteration)
+  {
+    std::vector<Index> candidates;
+    for(Index v : features)
+      if(!used[v] && vertex_is_free(v)) candidates.push_back(v);
+    if(candidates.empty() && settings.number_of_segments > 0)
+    {
+      // A target count asks for more parts than there are features: seed at the most
+      // salient free vertex instead.
+      Index best = no_index;
+      for(std::size_t v = 0; v < mesh.number_of_vertices; ++v)
+        if(!used[v] && vertex_is_free(Index(v)) && (best == no_index || saliency[v] > saliency[best]))
+          best = Index(v);
+      if(best != no_index) candidates.push_back(best);
+    }
+    if(candidates.empty() || remaining_faces == 0)
+      break;
+
+    const Vec3 centre = (remaining_area > 0 ? 1.0 / remaining_area : 0.0) * moment;
+    const auto [a, b] = opposite_features(mesh, candidates, centre);
+    const Index seed = saliency[b] > saliency[a] ? b : a;
+    used[seed] = 1;
+
+    std::vector<Index> grown;
+    {
+      Phase_clock clock(time.region_growing);
+      grown = grow_region(mesh, graph, workspace, part, seed, available, growth);
+      part.clear(grown);
+    }
+    if(grown.empty() || grown.size() >= remaining_faces)
+      continue; // the part would be the whole remainder: not a part
+
+    std::vector<Index> smoothed;
+    {
+      Phase_clock clock(time.boundary_smoothing);
+      for(Index f : grown) in_part[f] = 1;
+      smoothed = smooth_part_boundary(mesh, graph, workspace, grown, in_part, available, cut);
+      for(Index f : smoothed) in_part[f] = 0;
+    }
+    if(smoothed.empty() || smoothed.size() >= remaining_faces)
+      continue;
+    for(Index f : smoothed)
+    {
+      moment = moment + (-mesh.face_areas[f]) * face_centroid[f];
+      remaining_area -= mesh.face_areas[f];
+    }
+    remaining_faces -= smoothed.size();
+    segments.add(std::move(smoothed));
+  }
+
+  Phase_clock clock(time.finishing);
+  for(auto& component : face_components(graph, mesh, available))
+    segments.add(std::move(component));
+  // Slivers left by the cuts (below half of PR_min) join their neighbour; so do the
+  // smallest segments while there are more than the budget.
+  segments.merge_small(0.5 * settings.minimum_part_size * mesh.total_area, budget);
+  return segments.compact();
+}
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_SEGMENTATION_H

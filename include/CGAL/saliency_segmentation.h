@@ -1,0 +1,204 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_SALIENCY_SEGMENTATION_H
+#define CGAL_SALIENCY_SEGMENTATION_H
+
+#include <CGAL/mesh_saliency.h>
+#include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+#include <CGAL/Mesh_saliency/internal/segmentation.h>
+#include <CGAL/Mesh_saliency/parameters.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <class NamedParameters>
+Segmentation_settings segmentation_settings(const NamedParameters& np, const char* function_name)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Segmentation_settings s;
+  s.saliency = saliency_settings(np, function_name);
+  s.saliency_threshold = choose_parameter(get_parameter(np, internal_np::saliency_threshold), s.saliency_threshold);
+  s.minimum_part_size = choose_parameter(get_parameter(np, internal_np::minimum_part_size), s.minimum_part_size);
+  const long long maximum_segments = choose_parameter(get_parameter(np, internal_np::maximum_number_of_segments),
+                                                      (long long)(s.maximum_number_of_segments));
+  const long long target = choose_parameter(get_parameter(np, internal_np::number_of_segments), 0ll);
+  const long long depth = choose_parameter(get_parameter(np, internal_np::fuzzy_region_depth),
+                                           (long long)(s.fuzzy_region_depth));
+  const long long iterations = choose_parameter(get_parameter(np, internal_np::maximum_iteration_depth),
+                                                (long long)(s.maximum_iteration_depth));
+  auto fail = [&](const char* what) { throw std::invalid_argument(std::string(function_name) + ": " + what); };
+  if(maximum_segments < 1) fail("maximum_number_of_segments must be at least 1");
+  if(target < 0) fail("number_of_segments must be 0 (automatic) or positive");
+  if(depth < 1 || depth > 64) fail("fuzzy_region_depth must lie in [1, 64]");
+  if(iterations < 1) fail("maximum_iteration_depth must be at least 1");
+  s.maximum_number_of_segments = std::size_t(maximum_segments);
+  s.number_of_segments = std::size_t(target);
+  s.fuzzy_region_depth = unsigned(depth);
+  s.maximum_iteration_depth = std::size_t(iterations);
+  s.effective_area_weight =
+      choose_parameter(get_parameter(np, internal_np::effective_area_weight), s.effective_area_weight);
+  s.check(function_name);
+  return s;
+}
+
+template <class TriangleMesh, class FaceSegmentMap, class NamedParameters>
+std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_arrays& mesh,
+                                  const std::vector<double>& saliency, FaceSegmentMap segment_ids,
+                                  const Segmentation_settings& settings, const NamedParameters& np,
+                                  Segmentation_timings* timings)
+{
+  std::vector<Index> segment_of;
+  const std::size_t count = segment_mesh(mesh, saliency, settings, segment_of, timings);
+  const auto fim = get_initialized_face_index_map(tm, np);
+  for(auto f : faces(tm))
+    put(segment_ids, f, std::size_t(segment_of[get(fim, f)]));
+  return count;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgMeshSaliencyRef
+
+  segments a triangle mesh into parts from given vertex saliency values (paper §5), as
+  `CGAL::segmentation_from_sdf_values()` does from SDF values:
+
+  1. salient features: vertices whose saliency exceeds \f$S_T\f$ and is the maximum over their 3-ring;
+  2. fast opposite feature selection: of the features in the unsegmented remainder, the pair
+     \f$(a, b)\f$ maximising \f$|ab| + |bO| + |Oa|\f$, \f$O\f$ the remainder's area centroid (Eq. 21);
+     the more salient of the two is the seed;
+  3. saliency-optimised region growing from the seed (Alg. 2): breadth-first over face adjacency, a
+     face joins the part if that raises the part saliency \f$PS\f$ (see `Part_saliency`), or while the
+     part is smaller than \f$PR_{min}\f$; growth stops when a pass adds nothing;
+  4. boundary smoothing: a minimum cut (Boykov-Kolmogorov max-flow) of the fuzzy region within
+     `fuzzy_region_depth` face rings of the part's boundary, with capacities low on concave and on short
+     edges (Katz and Tal 2003).
+
+  The four stages repeat on the remainder until the segment budget or the iteration depth is used
+  up or no feature is left. Each connected component of what remains is then a segment. Finally,
+  segments smaller than \f$PR_{min}/2\f$ of the mesh area, and then the smallest ones while there are
+  more than the budget, are merged into the neighbour with which they share the longest boundary.
+
+  \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
+  \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
+          `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
+  \tparam FaceSegmentMap a model of `WritablePropertyMap` with
+          `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value
+
+  \param tm the mesh
+  \param saliency the vertex saliency, as computed by `vertex_saliency_values()` (values in [0, 1])
+  \param segment_ids receives the segment id of every face, in [0, n); ids number the parts in the
+         order they were grown, then the pieces of the remainder in the order of their first face.
+         Every segment is edge-connected.
+  \param np an optional sequence of named parameters among the ones listed below, and those of
+            `vertex_saliency_values()` (used for the part saliency's weights)
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{saliency_threshold}
+      \cgalParamDescription{\f$S_T\f$: minimum saliency of a feature point}
+      \cgalParamType{`double` in [0, 1)}
+      \cgalParamDefault{0.3}
+    \cgalParamNEnd
+    \cgalParamNBegin{minimum_part_size}
+      \cgalParamDescription{\f$PR_{min}\f$: relative effective area a part reaches before saliency decides its growth}
+      \cgalParamType{`double` in [0, 1)}
+      \cgalParamDefault{0.01}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_number_of_segments}
+      \cgalParamDescription{the segment budget when no target is given}
+      \cgalParamType{integer, at least 1}
+      \cgalParamDefault{16}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_segments}
+      \cgalParamDescription{a target number of segments (the benchmark's "by model" protocol): parts are
+                            grown, from the most salient free vertices once the features are used up, until
+                            there are this many segments; 0 lets the method decide}
+      \cgalParamType{integer, at least 0}
+      \cgalParamDefault{0}
+    \cgalParamNEnd
+    \cgalParamNBegin{effective_area_weight}
+      \cgalParamDescription{\f$\delta\f$ of Eq. 23, the weight of the surface area in the effective area}
+      \cgalParamType{`double` in [0, 1]}
+      \cgalParamDefault{0.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{fuzzy_region_depth}
+      \cgalParamDescription{number of face rings on each side of a part boundary that the minimum cut may move it}
+      \cgalParamType{integer in [1, 64]}
+      \cgalParamDefault{4}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_iteration_depth}
+      \cgalParamDescription{maximum number of grow-and-cut iterations}
+      \cgalParamType{integer, at least 1}
+      \cgalParamDefault{64}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \returns the number of segments n: 0 for a mesh without faces, otherwise at least the number of
+           connected components; at most the budget unless the mesh has more components than that.
+  \throws std::invalid_argument on a non-triangle face, a non-finite coordinate or saliency value,
+          or an invalid parameter; nothing is written then.
+
+  Complexity: \f$O(n \log n)\f$-like in practice for \f$n\f$ faces: each stage is linear in the faces it
+  touches, the feature pairing quadratic in the (few) features.
+*/
+template <class TriangleMesh, class VertexSaliencyMap, class FaceSegmentMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSaliencyMap saliency,
+                                              FaceSegmentMap segment_ids,
+                                              const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const char* name = "CGAL::Mesh_saliency::segmentation_from_saliency_values";
+  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  std::vector<double> values(mesh.number_of_vertices);
+  const auto vim = get_initialized_vertex_index_map(tm, np);
+  for(auto v : vertices(tm))
+  {
+    const double s = get(saliency, v);
+    if(!std::isfinite(s))
+      throw std::invalid_argument(std::string(name) + ": a saliency value is not a finite number");
+    values[get(vim, v)] = s;
+  }
+  return internal::segment_with_saliency(tm, mesh, values, segment_ids, settings, np, nullptr);
+}
+
+/*!
+  \ingroup PkgMeshSaliencyRef
+
+  computes the vertex saliency (`vertex_saliency_values()`) and segments the mesh with it
+  (`segmentation_from_saliency_values()`), as `CGAL::segmentation_via_sdf_values()` does with SDF values.
+  Takes the named parameters of both.
+
+  \returns the number of segments; see `segmentation_from_saliency_values()` for the ids written.
+*/
+template <class TriangleMesh, class FaceSegmentMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegmentMap segment_ids,
+                                             const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const char* name = "CGAL::Mesh_saliency::segmentation_via_saliency_values";
+  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  internal::Vertex_factors factors;
+  const std::vector<double> saliency = internal::compute_vertex_saliency(mesh, settings.saliency, factors);
+  return internal::segment_with_saliency(tm, mesh, saliency, segment_ids, settings, np, nullptr);
+}
+
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_SALIENCY_SEGMENTATION_H
