@@ -29,3 +29,6 @@ endif()
 # Speed of the vertex saliency (see benchmark/README.md); CI runs it once on small meshes.
 mesh_saliency_program(vertex_saliency_speed vertex_saliency_speed.cpp)
 add_test(NAME vertex_saliency_speed_smoke COMMAND vertex_saliency_speed --max-level 5)
+
+# How the saliency defaults were measured (needs a benchmark data folder; not run by CTest).
+mesh_saliency_program(saliency_tuning saliency_tuning.cpp)
