@@ -19,6 +19,8 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include "psb_saliency_method.h"
+
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -71,11 +73,8 @@ inline std::size_t segment_none(const Mesh& mesh, std::vector<std::size_t>& segm
 inline const std::vector<Segmentation_method>& segmentation_methods()
 {
   static const std::vector<Segmentation_method> table = {
-    // HOOK (saliency): once CGAL/saliency_segmentation.h exists, replace `nullptr` by a
-    // function with the signature of `Segment_function` that times its phases
-    // ("saliency", then the segmentation phases) and honours `target_segments`
-    // (number_of_segments) when non-zero. Nothing else in the driver changes.
-    {"saliency", "saliency-optimised segmentation (this package)", true, nullptr},
+    {"saliency", "saliency-optimised segmentation (this package), its defaults", true,
+     segment_with_saliency<Mesh>},
     {"sdf", "CGAL::segmentation_via_sdf_values, its defaults (5 clusters, lambda 0.26)", true,
      segment_with_sdf},
     {"none", "every face in one segment", false, segment_none},

@@ -249,9 +249,9 @@ public:
 
     Complexity: \f$O(n + e \log e)\f$ for \f$n\f$ faces and \f$e\f$ edges.
   */
-  template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+  template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Segmentation_evaluator(const TriangleMesh& tm,
-                                  const NamedParameters& np = parameters::default_values())
+                                  const NamedParameters& np = CGAL::parameters::default_values())
     : mesh_(internal::make_evaluation_mesh(tm, np))
   {}
 
@@ -291,9 +291,9 @@ public:
       `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integral value type
   */
   template <class TriangleMesh, class FaceSegmentMap,
-            class NamedParameters = parameters::Default_named_parameters>
+            class NamedParameters = CGAL::parameters::Default_named_parameters>
   Segmentation segmentation(const TriangleMesh& tm, FaceSegmentMap segment_ids,
-                            const NamedParameters& np = parameters::default_values()) const
+                            const NamedParameters& np = CGAL::parameters::default_values()) const
   {
     return segmentation(
       internal::ids_by_face_index(tm, segment_ids, CGAL::get_initialized_face_index_map(tm, np)));
@@ -379,10 +379,10 @@ private:
   (`boost::dijkstra_shortest_paths`) from each cut.
 */
 template <class TriangleMesh, class FaceSegmentMap1, class FaceSegmentMap2,
-          class NamedParameters = parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::optional<double> cut_discrepancy(const TriangleMesh& tm, const FaceSegmentMap1& segmentation,
                                       const FaceSegmentMap2& reference,
-                                      const NamedParameters& np = parameters::default_values())
+                                      const NamedParameters& np = CGAL::parameters::default_values())
 {
   const Segmentation_evaluator e(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -401,10 +401,10 @@ std::optional<double> cut_discrepancy(const TriangleMesh& tm, const FaceSegmentM
   Complexity: \f$O(n \log n)\f$ (a sparse contingency table of the two segmentations).
 */
 template <class TriangleMesh, class FaceSegmentMap1, class FaceSegmentMap2,
-          class NamedParameters = parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 Hamming_distance hamming_distance(const TriangleMesh& tm, const FaceSegmentMap1& segmentation,
                                   const FaceSegmentMap2& reference,
-                                  const NamedParameters& np = parameters::default_values())
+                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
   const internal::Evaluation_mesh m = internal::make_evaluation_mesh(tm, np, false);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -427,10 +427,10 @@ Hamming_distance hamming_distance(const TriangleMesh& tm, const FaceSegmentMap1&
   Complexity: \f$O(n \log n)\f$ (a sparse contingency table of the two segmentations).
 */
 template <class TriangleMesh, class FaceSegmentMap1, class FaceSegmentMap2,
-          class NamedParameters = parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 Rand_index rand_index(const TriangleMesh& tm, const FaceSegmentMap1& segmentation,
                       const FaceSegmentMap2& reference,
-                      const NamedParameters& np = parameters::default_values())
+                      const NamedParameters& np = CGAL::parameters::default_values())
 {
   internal::check_triangle_mesh(tm);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -451,10 +451,10 @@ Rand_index rand_index(const TriangleMesh& tm, const FaceSegmentMap1& segmentatio
   Complexity: \f$O(n \log n)\f$ (a sparse contingency table of the two segmentations).
 */
 template <class TriangleMesh, class FaceSegmentMap1, class FaceSegmentMap2,
-          class NamedParameters = parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 Consistency_error consistency_error(const TriangleMesh& tm, const FaceSegmentMap1& segmentation,
                                     const FaceSegmentMap2& reference,
-                                    const NamedParameters& np = parameters::default_values())
+                                    const NamedParameters& np = CGAL::parameters::default_values())
 {
   const internal::Evaluation_mesh m = internal::make_evaluation_mesh(tm, np, false);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -475,11 +475,11 @@ Consistency_error consistency_error(const TriangleMesh& tm, const FaceSegmentMap
   Complexity: \f$O(n \log n + e \log e)\f$.
 */
 template <class TriangleMesh, class FaceSegmentMap1, class FaceSegmentMap2,
-          class NamedParameters = parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 Segmentation_comparison compare_segmentations(const TriangleMesh& tm,
                                               const FaceSegmentMap1& segmentation,
                                               const FaceSegmentMap2& reference,
-                                              const NamedParameters& np = parameters::default_values())
+                                              const NamedParameters& np = CGAL::parameters::default_values())
 {
   const Segmentation_evaluator e(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);

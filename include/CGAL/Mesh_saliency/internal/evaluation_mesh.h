@@ -102,17 +102,17 @@ template <class TriangleMesh, class NamedParameters>
 Evaluation_mesh make_evaluation_mesh(const TriangleMesh& tm, const NamedParameters& np,
                                      bool with_vertex_graph = true)
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Traits;
   typedef typename Traits::Point_3 Point_3;
 
   check_triangle_mesh(tm);
 
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  const Traits traits = choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits));
+  const Traits traits = choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
 

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -60,21 +61,32 @@ struct Segmentation_settings
   }
 };
 
-// Wall-clock seconds spent in each phase, for the benchmark driver.
+// Wall-clock and processor seconds spent in each phase, for the benchmark driver.
+struct Phase_time
+{
+  double wall = 0, cpu = 0;
+};
 struct Segmentation_timings
 {
-  double features = 0, region_growing = 0, boundary_smoothing = 0, finishing = 0;
+  Phase_time features, region_growing, boundary_smoothing, finishing;
 };
 
 class Phase_clock
 {
 public:
-  explicit Phase_clock(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~Phase_clock() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  explicit Phase_clock(Phase_time& total)
+    : total_(total), wall_start_(std::chrono::steady_clock::now()), cpu_start_(std::clock())
+  {}
+  ~Phase_clock()
+  {
+    total_.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    total_.cpu += double(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
+  }
 
 private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
+  Phase_time& total_;
+  std::chrono::steady_clock::time_point wall_start_;
+  std::clock_t cpu_start_;
 };
 
 // Per-face segment ids, and the segments' faces, with merging of a segment into a neighbour.
