@@ -20,10 +20,10 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   # One segment against two halves of 2 faces each: CD undefined, 1-RI = 4/6 pairs.
   set_tests_properties(psb_benchmark_evaluate PROPERTIES DEPENDS psb_benchmark_segment_none
                        PASS_REGULAR_EXPRESSION "^{\"cd\": null, .*\"ri\": 0.666666667, \"gce\": 0, ")
-  add_test(NAME psb_benchmark_saliency_not_available
+  add_test(NAME psb_benchmark_segment_saliency
            COMMAND psb_benchmark segment "${_psb_smoke_dir}/tetrahedron.off" "${_psb_smoke_dir}/s.seg" --method saliency)
-  set_tests_properties(psb_benchmark_saliency_not_available PROPERTIES WILL_FAIL FALSE
-                       PASS_REGULAR_EXPRESSION "not available yet|\"method\": \"saliency\"")
+  set_tests_properties(psb_benchmark_segment_saliency PROPERTIES
+                       PASS_REGULAR_EXPRESSION "\"method\": \"saliency\", \"faces\": 4, \"segments\": [1-4], \"phases\": {\"saliency\": {")
 endif()
 
 # Speed of the vertex saliency (see benchmark/README.md); CI runs it once on small meshes.

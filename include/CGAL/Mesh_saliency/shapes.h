@@ -108,8 +108,8 @@ inline Generated_shape make_icosphere(unsigned subdivisions, double radius = 1.0
   a limb's direction is pushed out radially by \f$L\,(1 - u^2)\f$, \f$u\f$ rising from 0 at 30%
   of the angular radius to 1 at its rim. So every limb has a rounded tip and meets the body
   along a sharp concave crease at its rim, where the known segmentation puts the boundary:
-  a triangle belongs to limb \f$i\f$ (part \f$i\f$, from 1) if its centroid direction lies within
-  the limb's angular radius, to the body (part 0) otherwise. Finally the shape is scaled by
+  a triangle belongs to limb \f$i\f$ (part \f$i\f$, from 1) if one of its vertices lies within
+  the limb's angular radius (and so was pushed out), to the body (part 0) otherwise. Finally the shape is scaled by
   `scale` along the axes, to make it less regular.
 
   \pre limbs do not overlap: the angle between two limb directions exceeds the sum of their radii.
@@ -142,15 +142,19 @@ inline Generated_shape make_limbed_sphere(unsigned subdivisions, const std::vect
     return limbs.size();
   };
 
-  std::vector<std::size_t> part(shape.triangles.size());
+  // A triangle belongs to a limb if one of its vertices is pushed out: then the part
+  // boundary runs along the crease, between the pushed triangles and the untouched sphere.
+  std::vector<std::size_t> part(shape.triangles.size(), 0);
   for(std::size_t t = 0; t < shape.triangles.size(); ++t)
-  {
-    std::array<double, 3> c{0, 0, 0};
     for(std::size_t v : shape.triangles[t])
-      for(int i = 0; i < 3; ++i) c[i] += shape.points[v][i];
-    const std::size_t l = limb_of(c);
-    part[t] = (l == limbs.size()) ? 0 : l + 1;
-  }
+    {
+      const std::size_t l = limb_of(shape.points[v]);
+      if(l != limbs.size())
+      {
+        part[t] = l + 1;
+        break;
+      }
+    }
 
   const double plateau = 0.3;
   for(auto& p : shape.points)

@@ -1,0 +1,285 @@
+#define BOOST_TEST_MODULE segmentation
+#include <boost/test/unit_test.hpp>
+#include <boost/mpl/list.hpp>
+
+#include "test_meshes.h"
+
+#include <CGAL/saliency_segmentation.h>
+#include <CGAL/Mesh_saliency/evaluation.h>
+#include <CGAL/Mesh_saliency/internal/boundary_graph_cut.h>
+#include <CGAL/Mesh_saliency/internal/opposite_features.h>
+#include <CGAL/Mesh_saliency/internal/region_growing.h>
+#include <CGAL/Mesh_saliency/internal/salient_features.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <map>
+#include <random>
+#include <set>
+
+using namespace test_meshes;
+namespace ms = CGAL::Mesh_saliency;
+namespace msp = CGAL::Mesh_saliency::parameters;
+namespace msi = CGAL::Mesh_saliency::internal;
+
+// Segment ids in face creation order.
+template <class Mesh, class NP = CGAL::parameters::Default_named_parameters>
+std::vector<std::size_t> segment(const Mesh& mesh, std::size_t& count, const NP& np = NP())
+{
+  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
+  std::map<face_descriptor, std::size_t> ids;
+  count = ms::segmentation_via_saliency_values(mesh, boost::make_assoc_property_map(ids), np);
+  std::vector<std::size_t> out;
+  for(auto f : faces(mesh)) out.push_back(ids.at(f));
+  return out;
+}
+
+// Every face has an id below count, every id is used, and every segment is edge-connected.
+template <class Mesh>
+void check_valid_segmentation(const Mesh& mesh, const std::vector<std::size_t>& ids, std::size_t count)
+{
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+  const msi::Dual_graph graph = msi::make_dual_graph(arrays);
+  BOOST_REQUIRE_EQUAL(ids.size(), arrays.number_of_faces);
+  std::set<std::size_t> used(ids.begin(), ids.end());
+  BOOST_REQUIRE_EQUAL(used.size(), count);
+  for(std::size_t id : ids) BOOST_REQUIRE_LT(id, count);
+  for(std::size_t s = 0; s < count; ++s)
+  {
+    const auto pieces = msi::face_components(graph, arrays, [&](msi::Index f) { return ids[f] == s; });
+    BOOST_REQUIRE_EQUAL(pieces.size(), 1u);
+  }
+}
+
+const std::vector<ms::Limb> four_limbs = {{{1, 1, 1}, 0.3, 1.2}, {{1, -1, -1}, 0.3, 1.0},
+                                          {{-1, 1, -1}, 0.3, 1.1}, {{-1, -1, 1}, 0.3, 0.9}};
+
+BOOST_AUTO_TEST_CASE(body_with_limbs_gives_one_segment_per_limb_and_the_body)
+{
+  const Shape shape = ms::make_limbed_sphere(5, four_limbs);
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  std::size_t count = 0;
+  const auto ids = segment(mesh, count);
+  check_valid_segmentation(mesh, ids, count);
+  BOOST_TEST(count == 5u);
+  // cuts near the concave creases: cut discrepancy against the known parts, in units of the
+  // mean radius of the shape
+  const auto cd = ms::cut_discrepancy(mesh, ids, shape.part_of_triangle);
+  BOOST_REQUIRE(cd.has_value());
+  BOOST_TEST_MESSAGE("cut discrepancy to the known parts: " << *cd);
+  BOOST_TEST(*cd < 0.02);
+  BOOST_TEST(ms::rand_index(mesh, ids, shape.part_of_triangle).error < 0.02);
+}
+
+BOOST_AUTO_TEST_CASE(target_number_of_segments_is_honoured)
+{
+  const auto mesh = to_mesh<Surface_mesh>(ms::make_limbed_sphere(4, four_limbs));
+  for(std::size_t target : {1u, 2u, 3u, 5u})
+  {
+    std::size_t count = 0;
+    const auto ids = segment(mesh, count, msp::number_of_segments(target));
+    check_valid_segmentation(mesh, ids, count);
+    BOOST_TEST(count == target);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(segmentation_is_deterministic_and_mesh_types_agree)
+{
+  const Shape shape = ms::make_default_shape();
+  std::size_t c1 = 0, c2 = 0, c3 = 0;
+  const auto a = segment(to_mesh<Surface_mesh>(shape), c1);
+  const auto b = segment(to_mesh<Surface_mesh>(shape), c2);
+  const auto p = segment(to_mesh<Polyhedron>(shape), c3);
+  BOOST_TEST(c1 == c2);
+  BOOST_TEST(c1 == c3);
+  BOOST_TEST(a == b);
+  BOOST_TEST(a == p);
+}
+
+BOOST_AUTO_TEST_CASE(a_sphere_has_no_feature_and_stays_whole)
+{
+  const auto mesh = to_mesh<Surface_mesh>(ms::make_icosphere(4));
+  std::size_t count = 0;
+  const auto ids = segment(mesh, count);
+  BOOST_TEST(count == 1u);
+  check_valid_segmentation(mesh, ids, count);
+}
+
+BOOST_AUTO_TEST_CASE(tiny_meshes_components_and_open_meshes)
+{
+  CGAL::Mesh_saliency::Generated_shape tet;
+  tet.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tet.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  tet.part_of_triangle.assign(4, 0);
+  std::size_t count = 0;
+  auto ids = segment(to_mesh<Surface_mesh>(tet), count);
+  check_valid_segmentation(to_mesh<Surface_mesh>(tet), ids, count);
+
+  CGAL::Mesh_saliency::Generated_shape triangle;
+  triangle.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  triangle.triangles = {{0, 1, 2}};
+  ids = segment(to_mesh<Surface_mesh>(triangle), count);
+  BOOST_TEST(count == 1u);
+  BOOST_TEST(ids == std::vector<std::size_t>{0});
+
+  Surface_mesh empty;
+  ids = segment(empty, count);
+  BOOST_TEST(count == 0u);
+
+  // two limbed bodies side by side: each component gets its own segments
+  Shape two = ms::make_limbed_sphere(4, four_limbs);
+  const std::size_t offset = two.points.size(), faces_first = two.triangles.size();
+  const Shape second = ms::make_limbed_sphere(4, four_limbs);
+  for(auto p : second.points) two.points.push_back({p[0] + 10, p[1], p[2]});
+  for(auto t : second.triangles) two.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const auto mesh = to_mesh<Surface_mesh>(two);
+  ids = segment(mesh, count);
+  check_valid_segmentation(mesh, ids, count);
+  std::set<std::size_t> first_ids(ids.begin(), ids.begin() + faces_first), second_ids(ids.begin() + faces_first, ids.end());
+  for(std::size_t id : first_ids) BOOST_TEST(second_ids.count(id) == 0u); // no segment spans both
+  BOOST_TEST(first_ids.size() >= 2u);
+  BOOST_TEST(second_ids.size() >= 2u);
+
+  // an open mesh: a bumpy grid
+  const auto open = to_mesh<Surface_mesh>(grid(30, 30, 1.0, [](double x, double y) {
+    return 3 * std::exp(-((x - 10) * (x - 10) + (y - 10) * (y - 10)) / 8) + 4 * std::exp(-((x - 20) * (x - 20) + (y - 18) * (y - 18)) / 6);
+  }));
+  ids = segment(open, count);
+  check_valid_segmentation(open, ids, count);
+}
+
+BOOST_AUTO_TEST_CASE(invalid_parameters_are_reported)
+{
+  const auto mesh = to_mesh<Surface_mesh>(ms::make_icosphere(2));
+  std::size_t count = 0;
+  BOOST_CHECK_THROW(segment(mesh, count, msp::saliency_threshold(1.5)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::minimum_part_size(-0.1)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::maximum_number_of_segments(0)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::number_of_segments(-3)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::effective_area_weight(2.0)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::fuzzy_region_depth(0)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::maximum_iteration_depth(0)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::number_of_rings(0)), std::invalid_argument);
+}
+
+// ---- the stages on their own ----
+
+BOOST_AUTO_TEST_CASE(features_are_the_thresholded_local_maxima)
+{
+  // saliency = a bump function on a grid with two peaks, one below the threshold
+  const Shape shape = grid(20, 20, 1.0, [](double, double) { return 0.0; });
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+  std::vector<double> s(arrays.number_of_vertices);
+  for(std::size_t v = 0; v < s.size(); ++v)
+  {
+    const auto& p = shape.points[v];
+    s[v] = 0.9 * std::exp(-(std::pow(p[0] - 5, 2) + std::pow(p[1] - 5, 2)) / 4) +
+           0.4 * std::exp(-(std::pow(p[0] - 15, 2) + std::pow(p[1] - 14, 2)) / 4);
+  }
+  const auto high = msi::salient_features(arrays, s, 0.5);
+  BOOST_REQUIRE_EQUAL(high.size(), 1u);
+  BOOST_TEST(high[0] == 5u * 21 + 5);
+  const auto both = msi::salient_features(arrays, s, 0.2);
+  BOOST_TEST(both.size() == 2u);
+  std::fill(s.begin(), s.end(), 0.7); // a plateau: one feature, not 441
+  BOOST_TEST(msi::salient_features(arrays, s, 0.5).size() == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(opposite_features_maximise_the_perimeter)
+{
+  msi::Mesh_arrays arrays;
+  arrays.points = {{0, 0, 0}, {1, 0, 0}, {-3, 0, 0}, {0, 2, 0}, {4, 0.5, 0}};
+  const std::vector<msi::Index> features = {0, 1, 2, 3, 4};
+  const auto [a, b] = msi::opposite_features(arrays, features, msi::Vec3{0, 0, 0});
+  BOOST_TEST(a == 2u); // (-3, 0) and (4, 0.5): perimeter 7.02 + 3 + 4.03
+  BOOST_TEST(b == 4u);
+  const auto [c, d] = msi::opposite_features(arrays, std::vector<msi::Index>{3}, msi::Vec3{0, 0, 0});
+  BOOST_TEST(c == 3u);
+  BOOST_TEST(d == 3u);
+}
+
+struct Limb_fixture
+{
+  Shape shape = ms::make_limbed_sphere(5, {{{0, 0, 1}, 0.35, 1.0}});
+  Surface_mesh mesh = to_mesh<Surface_mesh>(shape);
+  msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+  msi::Dual_graph graph = msi::make_dual_graph(arrays);
+  msi::Face_workspace workspace{arrays.number_of_faces};
+  std::size_t limb_faces = std::count(shape.part_of_triangle.begin(), shape.part_of_triangle.end(), 1u);
+
+  // fraction of faces on the wrong side of the known limb boundary
+  double error(const std::vector<msi::Index>& part) const
+  {
+    std::vector<char> in(arrays.number_of_faces, 0);
+    for(auto f : part) in[f] = 1;
+    std::size_t wrong = 0;
+    for(std::size_t f = 0; f < in.size(); ++f) wrong += (in[f] != 0) != (shape.part_of_triangle[f] == 1);
+    return double(wrong) / double(limb_faces);
+  }
+};
+
+BOOST_FIXTURE_TEST_CASE(region_growing_from_a_tip_stops_near_the_crease, Limb_fixture)
+{
+  const std::vector<double> areas = msi::relative_effective_areas(arrays, 0.5);
+  msi::Part_saliency_state part(arrays, areas, msi::Part_weights{});
+  // the vertex farthest along the limb axis is the tip
+  msi::Index tip = 0;
+  for(std::size_t v = 0; v < arrays.number_of_vertices; ++v)
+    if(arrays.points[v][2] > arrays.points[tip][2]) tip = msi::Index(v);
+  const auto grown = msi::grow_region(arrays, graph, workspace, part, tip, [](msi::Index) { return true; },
+                                      msi::Growth_settings{0.01});
+  BOOST_TEST_MESSAGE("grown " << grown.size() << " faces, limb " << limb_faces << ", error " << error(grown));
+  BOOST_TEST(error(grown) < 0.1);
+  BOOST_TEST(grown.size() < arrays.number_of_faces / 2);
+}
+
+BOOST_FIXTURE_TEST_CASE(minimum_cut_moves_a_jagged_boundary_onto_the_crease, Limb_fixture)
+{
+  // the limb plus a random, jagged band of body faces up to two rings beyond its crease
+  std::vector<char> in_part(arrays.number_of_faces, 0);
+  std::vector<msi::Index> part;
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+    if(shape.part_of_triangle[f] == 1) { in_part[f] = 1; part.push_back(msi::Index(f)); }
+  const std::vector<msi::Index> limb = part;
+  std::mt19937 rng(3);
+  for(int ring = 0; ring < 2; ++ring)
+  {
+    std::vector<msi::Index> add;
+    for(msi::Index f : part)
+      for(msi::Index g : arrays.face_neighbors[f])
+        if(!in_part[g] && rng() % 2 == 0) add.push_back(g);
+    for(msi::Index g : add)
+      if(!in_part[g]) { in_part[g] = 1; part.push_back(g); }
+  }
+  const double before = error(part);
+  const auto smoothed = msi::smooth_part_boundary(arrays, graph, workspace, part, in_part, [](msi::Index) { return true; },
+                                                  msi::Graph_cut_settings{4});
+  BOOST_TEST_MESSAGE("misplaced faces before the cut " << before << ", after " << error(smoothed));
+  // the boundary's length and its mean dihedral strength (1 - cos) / 2: on the crease, the
+  // boundary is short and sharp
+  auto boundary = [&](const std::vector<msi::Index>& faces) {
+    std::vector<char> in(arrays.number_of_faces, 0);
+    for(auto f : faces) in[f] = 1;
+    double length = 0, strength = 0;
+    for(auto f : faces)
+      for(int side = 0; side < 3; ++side)
+      {
+        const msi::Index g = arrays.face_neighbors[f][side];
+        if(in[g]) continue;
+        const auto e = msi::edge_geometry(arrays, f, side);
+        length += e.length;
+        strength += e.length * e.one_minus_cos / 2;
+      }
+    return std::make_pair(length, strength / length);
+  };
+  const auto [length_before, strength_before] = boundary(part);
+  const auto [length_after, strength_after] = boundary(smoothed);
+  const auto [length_crease, strength_crease] = boundary(limb);
+  BOOST_TEST_MESSAGE("boundary length " << length_before << " -> " << length_after << " (crease " << length_crease
+                     << "), strength " << strength_before << " -> " << strength_after << " (crease " << strength_crease << ")");
+  BOOST_TEST(before > 0.1);
+  BOOST_TEST(error(smoothed) < 0.01);
+  BOOST_TEST(length_after == length_crease, boost::test_tools::tolerance(0.05));
+  BOOST_TEST(strength_after == strength_crease, boost::test_tools::tolerance(0.05));
+}
