@@ -55,6 +55,11 @@ public:
   /*!
     creates an empty part of `tm`.
 
+    \tparam NamedParameters a sequence of named parameters
+
+    \param tm the mesh; it must outlive this object and stay unchanged
+    \param np an optional sequence of named parameters among the ones listed below
+
     \cgalNamedParamsBegin
       \cgalParamNBegin{vertex_point_map, geom_traits, face_index_map, vertex_index_map}
         \cgalParamDescription{as in `vertex_saliency_values()`}
@@ -71,6 +76,9 @@ public:
     \cgalNamedParamsEnd
 
     \throws std::invalid_argument on a non-triangle face, a non-finite coordinate, or invalid weights.
+
+    Complexity: \f$O(n)\f$ time and memory for a mesh with \f$n\f$ faces; then \f$O(1)\f$ per
+    `insert()`, `remove()`, `contains()` and `saliency_with()`.
   */
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Part_saliency(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
