@@ -46,7 +46,8 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
   of the protrusion degree, boundary strength and relative size of the k-ring
   neighbourhood \f$R_k(v)\f$ (the faces incident to the vertices at edge-hop distance
   less than \f$k\f$ from \f$v\f$), each factor min-max normalised to [0, 1] over the mesh
-  and the weights scaled to sum to 1.
+  (with a floor on the range, so that the small variations of a shape without features,
+  such as a sphere, are not stretched over [0, 1]) and the weights scaled to sum to 1.
 
   - \f$PD\f$: length of the polyline through the centroids of the crowns
     \f$C_0 = \{v\}, C_1, \dots, C_k\f$ (vertices at distance exactly \f$i\f$) divided by the
