@@ -23,6 +23,9 @@ namespace Mesh_saliency {
   \f$(1-t)^2 R + 2t(1-t) G + t^2 B\f$, taken with \f$t = 1 - s\f$ so that, as in the paper's
   figures, the most salient vertices (\f$s = 1\f$) are **red**, middle values green and the
   least salient (\f$s = 0\f$) blue. Values outside [0, 1] are clamped; NaN maps to black.
+
+  \param s a saliency value, as written by `vertex_saliency_values()`
+  \returns the colour of `s`, opaque
 */
 inline CGAL::IO::Color saliency_to_color(double s)
 {
@@ -38,6 +41,9 @@ inline CGAL::IO::Color saliency_to_color(double s)
 
   a colour for segment `id`: distinct, saturated hues for neighbouring ids
   (golden-angle steps around the hue circle), the same colour for the same id in every run.
+
+  \param id a segment id, as written by `segmentation_via_saliency_values()`
+  \returns the colour of segment `id`, opaque
 */
 inline CGAL::IO::Color segment_color(std::size_t id)
 {
