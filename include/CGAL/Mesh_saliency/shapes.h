@@ -29,9 +29,11 @@ namespace Mesh_saliency {
 */
 struct Generated_shape
 {
+  /// vertex coordinates
   std::vector<std::array<double, 3>> points;
   std::vector<std::array<std::size_t, 3>> triangles; ///< outward oriented
   std::vector<std::size_t> part_of_triangle;         ///< known segmentation: 0 = body, i = limb i
+  /// number of parts of the known segmentation: 1 + the number of limbs
   std::size_t number_of_parts = 1;
 };
 
@@ -52,6 +54,9 @@ struct Limb
 
   builds an icosphere: the icosahedron with each triangle split `subdivisions` times into
   four, projected onto the sphere of the given radius; \f$20 \cdot 4^{s}\f$ triangles. Part 0 only.
+
+  \param subdivisions the number \f$s\f$ of subdivision steps (5 gives 20,480 triangles)
+  \param radius the radius of the sphere
 */
 inline Generated_shape make_icosphere(unsigned subdivisions, double radius = 1.0)
 {
@@ -111,6 +116,10 @@ inline Generated_shape make_icosphere(unsigned subdivisions, double radius = 1.0
   a triangle belongs to limb \f$i\f$ (part \f$i\f$, from 1) if one of its vertices lies within
   the limb's angular radius (and so was pushed out), to the body (part 0) otherwise. Finally the shape is scaled by
   `scale` along the axes, to make it less regular.
+
+  \param subdivisions the subdivision steps of the icosphere, as in `make_icosphere()`
+  \param limbs the protrusions; limb \f$i\f$ (from 0) is part \f$i + 1\f$
+  \param scale the factors by which the \f$x\f$, \f$y\f$ and \f$z\f$ coordinates are multiplied at the end
 
   \pre limbs do not overlap: the angle between two limb directions exceeds the sum of their radii.
   \throws std::invalid_argument if a limb has a zero direction, an angular radius outside (0, pi/2)
@@ -197,6 +206,9 @@ inline Generated_shape make_default_shape()
   order of `shape.triangles`, so face `i` of the mesh's face range has part `shape.part_of_triangle[i]`.
 
   \tparam PolygonMesh a model of `MutableFaceGraph`, with points constructible from three doubles
+
+  \param shape the shape to copy
+  \param tm the mesh that receives it
 */
 template <class PolygonMesh>
 void copy_to_mesh(const Generated_shape& shape, PolygonMesh& tm)
