@@ -85,7 +85,8 @@ std::vector<std::size_t> checked_face_indices(const TriangleMesh& tm, FaceIndexM
     result.push_back(i);
   }
   if(result.size() != n)
-    throw std::invalid_argument("Mesh_saliency evaluation: num_faces() disagrees with faces()");
+    throw std::invalid_argument("Mesh_saliency evaluation: num_faces() disagrees with faces() (a "
+                                "CGAL::Surface_mesh with removed elements needs collect_garbage() first)");
   return result;
 }
 

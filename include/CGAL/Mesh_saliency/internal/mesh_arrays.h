@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -84,6 +85,32 @@ void check_triangle_mesh(const TriangleMesh& tm, const char* function_name)
                                   "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces())");
 }
 
+// Throws unless `index` maps the elements of `range` one-to-one onto [0, n): the arrays below
+// are indexed with it and every entry must be a real element. A CGAL::Surface_mesh with removed
+// elements (before collect_garbage()) counts them in num_faces() and num_vertices(), so its
+// ranges have fewer elements than that; a user map that is not initialised has any values.
+template <class Range, class IndexMap>
+void check_index_map(const Range& range, const IndexMap& index, std::size_t n, const char* what,
+                     const char* function_name)
+{
+  std::vector<char> seen(n, 0);
+  std::size_t count = 0;
+  bool ok = true;
+  for(auto x : range)
+  {
+    const auto i = static_cast<std::size_t>(get(index, x));
+    ++count;
+    if(i >= n || seen[i])
+      ok = false;
+    else
+      seen[i] = 1;
+  }
+  if(!ok || count != n)
+    throw std::invalid_argument(std::string(function_name) + ": the " + what + " index map does not number the " +
+                                std::to_string(count) + " " + what + "s 0 to " + std::to_string(n) + " - 1 "
+                                "(a CGAL::Surface_mesh with removed elements needs collect_garbage() first)");
+}
+
 template <class TriangleMesh, class NamedParameters>
 Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, const char* function_name)
 {
@@ -105,8 +132,11 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   m.number_of_faces = num_faces(tm);
   if(num_halfedges(tm) >= no_index)
     throw std::invalid_argument(std::string(function_name) + ": the mesh has too many elements (at most 2^32 - 1 halfedges)");
+  check_index_map(vertices(tm), vim, m.number_of_vertices, "vertex", function_name);
+  check_index_map(faces(tm), fim, m.number_of_faces, "face", function_name);
   m.points.resize(m.number_of_vertices);
   m.vertex_normals.assign(m.number_of_vertices, Vec3{0, 0, 0});
+  double magnitude = 0; // largest absolute coordinate of a vertex with faces
   for(auto v : vertices(tm))
   {
     const auto& p = get(vpm, v);
@@ -115,6 +145,19 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
       throw std::invalid_argument(std::string(function_name) + ": vertex " + std::to_string(get(vim, v)) +
                                   " has a coordinate that is not a finite number");
     m.points[get(vim, v)] = q;
+    if(halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
+      magnitude = (std::max)({magnitude, std::fabs(q[0]), std::fabs(q[1]), std::fabs(q[2])});
+  }
+  // Every result is scale-invariant, but cross products (areas, normals) overflow beyond about
+  // 1e154 and underflow below 1e-162. Far from that, points are scaled by a power of two, which
+  // is exact: the results are those of the same mesh at unit size. Otherwise nothing changes.
+  const bool rescale = magnitude > 0 && (magnitude > std::ldexp(1.0, 256) || magnitude < std::ldexp(1.0, -256));
+  if(rescale)
+  {
+    int exponent = 0;
+    std::frexp(magnitude, &exponent);
+    for(Vec3& q : m.points)
+      q = std::ldexp(1.0, -exponent) * q;
   }
 
   m.face_vertices.resize(m.number_of_faces);
@@ -138,9 +181,18 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
     // PMP::compute_face_normal() plus PMP::face_area(), which this loop would call for
     // every face of meshes with millions of them.
     const auto h = halfedge(f, tm);
-    const auto& p = get(vpm, source(h, tm));
-    const auto n = cross_product(vector(p, get(vpm, target(h, tm))), vector(p, get(vpm, target(next(h, tm), tm))));
-    const Vec3 nd{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
+    Vec3 nd;
+    if(rescale)
+    {
+      const auto& fv = m.face_vertices[fi];
+      nd = cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]);
+    }
+    else
+    {
+      const auto& p = get(vpm, source(h, tm));
+      const auto n = cross_product(vector(p, get(vpm, target(h, tm))), vector(p, get(vpm, target(next(h, tm), tm))));
+      nd = Vec3{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
+    }
     const double length = std::sqrt(dot(nd, nd));
     m.face_areas[fi] = 0.5 * length;
     m.face_normals[fi] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
