@@ -94,7 +94,7 @@ public:
 
   double protrusion_degree() const { return protrusion_of(vector_area_, area_); }
   double relative_size() const { return std::clamp(relative_size_, 0.0, 1.0); }
-  double boundary_strength() const { return boundary_count_ > 0 ? boundary_sum_ / double(boundary_count_) : 0.0; }
+  double boundary_strength() const { return mean_strength(boundary_sum_, boundary_count_); }
   double saliency() const { return combine(protrusion_degree(), relative_size(), boundary_strength()); }
 
   // PS(P + {f}) for a face f not in P, without changing P.
@@ -106,10 +106,16 @@ public:
     const double area = area_ + mesh_.face_areas[f];
     const Vec3 vector_area = vector_area_ + mesh_.face_areas[f] * mesh_.face_normals[f];
     return combine(protrusion_of(vector_area, area), std::clamp(relative_size_ + relative_areas_[f], 0.0, 1.0),
-                   count > 0 ? sum / double(count) : 0.0);
+                   mean_strength(sum, count));
   }
 
 private:
+  // The running sum of edge strengths drifts by rounding as faces come and go (it can end a
+  // few ulps below 0): clamped, as the other factors are.
+  static double mean_strength(double sum, long long count)
+  {
+    return count > 0 ? std::clamp(sum / double(count), 0.0, 1.0) : 0.0;
+  }
   static double protrusion_of(const Vec3& vector_area, double area)
   {
     return area > 0 ? std::clamp(1.0 - std::sqrt(dot(vector_area, vector_area)) / area, 0.0, 1.0) : 0.0;
