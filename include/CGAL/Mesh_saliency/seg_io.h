@@ -55,6 +55,29 @@ private:
   std::size_t line_;
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// A token as it may appear in an error message: control and non-ASCII bytes as \xHH (a NUL
+// byte would end what()), and at most 40 characters.
+inline std::string printable_token(const std::string& token)
+{
+  static const char* const hex = "0123456789abcdef";
+  std::string out;
+  for(std::size_t i = 0; i < token.size() && i < 40; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if(c >= 0x20 && c < 0x7f)
+      out += char(c);
+    else
+      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+  }
+  return token.size() > 40 ? out + "..." : out;
+}
+
+} // namespace internal
+/// \endcond
+
 /*!
   \ingroup PkgMeshSaliencyRef
 
@@ -94,13 +117,13 @@ read_seg(std::istream& in, const std::string& name,
     const std::size_t last = line.find_last_not_of(blanks);
     const std::string token = line.substr(first, last - first + 1);
     if(token[0] == '-')
-      throw Seg_io_error(name, number, "negative segment id '" + token + "'");
+      throw Seg_io_error(name, number, "negative segment id '" + internal::printable_token(token) + "'");
     if(token.find_first_not_of("0123456789") != std::string::npos)
-      throw Seg_io_error(name, number, "'" + token + "' is not a non-negative integer");
+      throw Seg_io_error(name, number, "'" + internal::printable_token(token) + "' is not a non-negative integer");
     errno = 0;
     const unsigned long long value = std::strtoull(token.c_str(), nullptr, 10);
     if(errno == ERANGE || value > (std::numeric_limits<std::size_t>::max)())
-      throw Seg_io_error(name, number, "segment id '" + token + "' is too large");
+      throw Seg_io_error(name, number, "segment id '" + internal::printable_token(token) + "' is too large");
     if(check_count && number > expected_number_of_lines)
       throw Seg_io_error(name, number, "more lines than the " +
                                          std::to_string(expected_number_of_lines) +
@@ -162,6 +185,9 @@ std::size_t read_seg(const std::string& filename, const TriangleMesh& tm, FaceSe
        static_cast<unsigned long long>((std::numeric_limits<Id>::max)()))
       throw Seg_io_error(filename, i + 1, "segment id " + std::to_string(ids[i]) +
                                             " does not fit the map's value type");
+    else if(ids[i] == (std::numeric_limits<std::size_t>::max)())
+      throw Seg_io_error(filename, i + 1, "segment id " + std::to_string(ids[i]) +
+                                            " is too large (the number of segments, largest id + 1, overflows)");
   std::size_t number_of_segments = 0, k = 0;
   for(auto f : faces(tm))
   {
