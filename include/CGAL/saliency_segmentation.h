@@ -99,6 +99,7 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
           `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
   \tparam FaceSegmentMap a model of `WritablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value
+  \tparam NamedParameters a sequence of named parameters
 
   \param tm the mesh
   \param saliency the vertex saliency, as computed by `vertex_saliency_values()` (values in [0, 1])
@@ -184,7 +185,21 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
   (`segmentation_from_saliency_values()`), as `CGAL::segmentation_via_sdf_values()` does with SDF values.
   Takes the named parameters of both.
 
+  \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
+  \tparam FaceSegmentMap a model of `WritablePropertyMap` with
+          `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value
+  \tparam NamedParameters a sequence of named parameters
+
+  \param tm the mesh
+  \param segment_ids receives the segment id of every face, in [0, n)
+  \param np an optional sequence of named parameters: those of `vertex_saliency_values()` and
+            those of `segmentation_from_saliency_values()`
+
   \returns the number of segments; see `segmentation_from_saliency_values()` for the ids written.
+  \throws std::invalid_argument on a non-triangle face, a non-finite coordinate or an invalid
+          parameter; nothing is written then.
+
+  Complexity: that of `vertex_saliency_values()` plus that of `segmentation_from_saliency_values()`.
 */
 template <class TriangleMesh, class FaceSegmentMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegmentMap segment_ids,
