@@ -53,12 +53,12 @@ figures() {
   local name=$1 mesh=$2
   shift 2
   echo "== $name"
-  "$vertex_saliency" "$mesh" "$work/$name-saliency.ply" | tee -a "$log" | grep -E 'saliency:|faces:'
+  "$vertex_saliency" "$mesh" "$work/$name-saliency.ply" | tee -a "$log" | grep -E 'saliency:|faces:|time:'
   render "$work/$name-saliency.ply" "$fig/saliency_$name.png" "$@"
-  "$segmentation" "$mesh" "$work/$name-segmentation.ply" "$work/$name-saliency.seg" | tee -a "$log" | grep -E 'segments:'
+  "$segmentation" "$mesh" "$work/$name-segmentation.ply" "$work/$name-saliency.seg" | tee -a "$log" | grep -E 'segments:|time:'
   render "$work/$name-segmentation.ply" "$fig/segmentation_$name.png" -c "$@"
   [ "${SDF:-yes}" = no ] && return
-  "$psb" segment "$mesh" "$work/$name-sdf.seg" --method sdf | tee -a "$log" | sed 's/, "phases".*//'
+  "$psb" segment "$mesh" "$work/$name-sdf.seg" --method sdf | tee -a "$log" | sed -E 's/, "phases".*"total": \{"wall": ([0-9.]+).*/, "total wall s": \1}/'
   "$figure_tool" color-seg "$mesh" "$work/$name-sdf.seg" "$work/$name-sdf.ply" >>"$log"
   render "$work/$name-sdf.ply" "$fig/sdf_$name.png" -c "$@"
 }
