@@ -27,8 +27,10 @@ namespace Mesh_saliency {
   The saliency of a part: a set of faces of a triangle mesh, kept up to date in constant
   time per added or removed face, so that a region can grow face by face in linear time.
 
-  \f$PS(P) = \alpha\,PD(P) + \beta\,RS(P) + \gamma\,BS(P)\f$ (paper Eq. 15, with the package's
-  weight names), the weights divided by their sum, where each factor lies in [0, 1]:
+  \f$PS(P) = \alpha\,PD(P) + \beta\,BS(P) + \gamma\,RS(P)\f$ (paper Eq. 15, which calls the
+  weights of \f$RS\f$ and \f$BS\f$ \f$\beta\f$ and \f$\gamma\f$; here, as in Eq. 20, \f$\alpha\f$, \f$\beta\f$,
+  \f$\gamma\f$ are `protrusion_weight`, `boundary_weight` and `part_size_weight`), the weights
+  divided by their sum, where each factor lies in [0, 1]:
   - \f$PD(P) = 1 - |\sum_{f\in P} A_f \mathbf{n}_f| / \sum_{f\in P} A_f\f$, Hoffman and Singh's
     protrusion (surface area over base area) mapped to [0, 1): by Stokes' theorem the vector
     area of a patch is that of its boundary loop, so its norm measures the base. 0 for a flat
