@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_saliency/internal/part_saliency.h>
 #include <CGAL/Mesh_saliency/internal/rings.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace CGAL {
@@ -37,15 +38,45 @@ std::vector<Index> grow_region(const Mesh_arrays& mesh, const Dual_graph& graph,
                                const Available& available, const Growth_settings& settings)
 {
   std::vector<Index> members;
+  // The part starts with the available faces around the seed vertex that are edge-connected
+  // to the first of them. Around a manifold vertex that is all of them; at a non-manifold
+  // vertex (fans pinched together, which the halfedge circulation of a Surface_mesh or a
+  // Polyhedron_3 walks across) the other fans are left out, so that the part, and the
+  // segment it becomes, stays edge-connected.
+  std::vector<Index> around;
   for(std::size_t j = mesh.vertex_faces.begin(seed_vertex); j < mesh.vertex_faces.end(seed_vertex); ++j)
+    if(available(mesh.vertex_faces.items[j]))
+      around.push_back(mesh.vertex_faces.items[j]);
+  std::vector<Index> sorted = around;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<char> reached(sorted.size(), 0);
+  auto position = [&](Index f) { return std::size_t(std::lower_bound(sorted.begin(), sorted.end(), f) - sorted.begin()); };
+  std::vector<Index> stack;
+  if(!around.empty())
   {
-    const Index f = mesh.vertex_faces.items[j];
-    if(available(f) && !part.contains(f))
+    reached[position(around.front())] = 1;
+    stack.push_back(around.front());
+  }
+  while(!stack.empty())
+  {
+    const Index f = stack.back();
+    stack.pop_back();
+    for(Index g : mesh.face_neighbors[f])
+    {
+      const std::size_t i = g == no_index ? sorted.size() : position(g);
+      if(i < sorted.size() && sorted[i] == g && !reached[i])
+      {
+        reached[i] = 1;
+        stack.push_back(g);
+      }
+    }
+  }
+  for(Index f : around)
+    if(reached[position(f)] && !part.contains(f))
     {
       part.insert(f);
       members.push_back(f);
     }
-  }
   std::vector<Index> sources = members, refused;
   for(unsigned pass = 0; pass < settings.maximum_passes && !sources.empty(); ++pass)
   {
