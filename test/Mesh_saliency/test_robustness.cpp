@@ -316,8 +316,8 @@ std::size_t number_of_face_components(const Mesh& m, const Member& member)
 
 // Runs everything on `m` and checks the outcomes; returns the segment ids in face order
 // (empty when the segmentation is expected to throw).
-template <class Mesh>
-std::vector<std::size_t> check_all(const Mesh& m, const Expected& expected)
+template <class Mesh, class NP = CGAL::parameters::Default_named_parameters>
+std::vector<std::size_t> check_all(const Mesh& m, const Expected& expected, const NP& np = NP())
 {
   using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
   using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
@@ -331,14 +331,14 @@ std::vector<std::size_t> check_all(const Mesh& m, const Expected& expected)
   auto saliency_map = boost::make_assoc_property_map(saliency);
   if(!expected.saliency_error.empty())
   {
-    check_invalid_argument([&] { ms::vertex_saliency_values(m, saliency_map); }, expected.saliency_error);
+    check_invalid_argument([&] { ms::vertex_saliency_values(m, saliency_map, np); }, expected.saliency_error);
     for(const auto& [v, s] : saliency)
       BOOST_REQUIRE(s == -1.0); // nothing written
-    check_invalid_argument([&] { ms::Part_saliency<Mesh> part(m); }, expected.saliency_error);
+    check_invalid_argument([&] { ms::Part_saliency<Mesh> part(m, np); }, expected.saliency_error);
   }
   else
   {
-    const auto [lo, hi] = ms::vertex_saliency_values(m, saliency_map);
+    const auto [lo, hi] = ms::vertex_saliency_values(m, saliency_map, np);
     double min = inf, max = -inf;
     for(vertex_descriptor v : vertices(m))
     {
@@ -361,7 +361,7 @@ std::vector<std::size_t> check_all(const Mesh& m, const Expected& expected)
     }
 
     // part saliency of the whole mesh, grown face by face, then emptied
-    ms::Part_saliency<Mesh> part(m);
+    ms::Part_saliency<Mesh> part(m, np);
     for(face_descriptor f : faces(m))
     {
       const double with = part.saliency_with(f);
@@ -386,13 +386,13 @@ std::vector<std::size_t> check_all(const Mesh& m, const Expected& expected)
   std::vector<std::size_t> in_face_order;
   if(!expected.segmentation_error.empty())
   {
-    check_invalid_argument([&] { ms::segmentation_via_saliency_values(m, ids_map); }, expected.segmentation_error);
+    check_invalid_argument([&] { ms::segmentation_via_saliency_values(m, ids_map, np); }, expected.segmentation_error);
     for(const auto& [f, id] : ids)
       BOOST_REQUIRE_EQUAL(id, unset); // nothing written
   }
   else
   {
-    const std::size_t count = ms::segmentation_via_saliency_values(m, ids_map);
+    const std::size_t count = ms::segmentation_via_saliency_values(m, ids_map, np);
     const std::size_t components = number_of_face_components(m, [](face_descriptor) { return true; });
     BOOST_TEST_MESSAGE(count << " segments, " << components << " components, " << n << " faces");
     if(n == 0)
@@ -400,7 +400,9 @@ std::vector<std::size_t> check_all(const Mesh& m, const Expected& expected)
     else
     {
       BOOST_TEST(count >= components);
-      BOOST_TEST(count <= (std::max)(std::size_t(16), components));
+      const std::size_t budget = CGAL::parameters::choose_parameter(
+          CGAL::parameters::get_parameter(np, ms::internal_np::number_of_segments), std::size_t(16));
+      BOOST_TEST(count <= (std::max)(budget, components));
     }
     std::set<std::size_t> used;
     for(face_descriptor f : faces(m))
@@ -418,7 +420,7 @@ std::vector<std::size_t> check_all(const Mesh& m, const Expected& expected)
     if(expected.saliency_error.empty())
     {
       Face_map<Mesh> again;
-      BOOST_TEST(ms::segmentation_from_saliency_values(m, saliency_map, boost::make_assoc_property_map(again)) == count);
+      BOOST_TEST(ms::segmentation_from_saliency_values(m, saliency_map, boost::make_assoc_property_map(again), np) == count);
       for(face_descriptor f : faces(m))
         BOOST_REQUIRE_EQUAL(again[f], ids[f]);
     }
@@ -869,4 +871,94 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(seg_files_with_wrong_counts_or_garbage, Mesh, Mesh
     BOOST_TEST(e.line() == 2u);
     BOOST_TEST(std::string(e.what()).find("too large") != std::string::npos);
   }
+}
+
+// ------------------------------------------------------------------ found by the fuzzer
+
+// test/fuzz found each of these; the comment says what was wrong and where it was fixed.
+
+// A triangle pinched to a disc at three border vertices (fuzz_pipeline, Surface_mesh, 3 rings,
+// 6 segments): the halfedge circulation around a pinched vertex walks into both fans, the
+// region growing seeded its part with the faces of both, and the segment spanned two
+// components. Fixed in internal/region_growing.h: the part starts with the seed's faces that
+// are edge-connected to the first one.
+const char* const pinched_triangle_off = R"(OFF
+25 40 0
+0 0 1
+1 0 0.5
+0.607107 0.707107 0.5
+6.12323e-1 71 0.5
+-0.707107 0.707107 0.5
+-1 1.22465e-16 0.5
+-0.707107 -0.707107 0.5
+-1.83697e-16 -1 0.5
+0.7071000 .77-7107 0.5
+2 0 0.2
+1.41421 1.41421 0.2
+1.22465e-16 2 0.2
+-1.41421 1.41421 0.2
+-2 2.44929e-16 0.2
+-1.41421 71.41421 0.2
+-3.67394e-16 -2 0.2
+1.41423 -1.41421 0.2
+3 0 0.1
+2.12132 2.12132 0.1
+1.83697e-16 3 0.1
+-2.12132 2.12132 0.1
+-3 3.67394e-16 0.1
+-2.12132 -2.12132 0.1
+-5.51091e-16 -3 0.1
+2.12132 -2.12132 0.1
+3 0 1 2
+3 0 2 3
+3 0 3 4
+3 0 4 5
+3 0 5 6
+3 0 6 7
+3 0 7 8
+3 0 8 1
+3 1 9 10
+3 1 10 2
+3 2 10 11
+3 2 11 3
+3 3 11 12
+3 3 12 4
+3 4 12 13
+3 4 13 5
+3 5 13 14
+3 5 24 6
+3 6 14 15
+3 6 15 7
+3 7 15 16
+3 7 16 8
+3 8 16 9
+3 8 9 1
+3 9 17 18
+3 9 18 10
+3 10 18 19
+3 10 19 11
+3 11 19 20
+3 11 20 12
+3 12 20 21
+3 12 21 13
+3 13 21 22
+3 13 22 14
+3 18 22 23
+3 14 23 15
+3 15 23 24
+3 15 24 16
+3 16 24 17
+3 16 17 9
+)";
+
+BOOST_AUTO_TEST_CASE(fuzz_pinched_triangle_stays_its_own_segment)
+{
+  std::istringstream in(pinched_triangle_off);
+  Surface_mesh m;
+  BOOST_REQUIRE(CGAL::IO::read_OFF(in, m));
+  BOOST_REQUIRE_EQUAL(num_faces(m), 40u);
+  BOOST_TEST(number_of_face_components(m, [](Surface_mesh::Face_index) { return true; }) == 2u);
+  const std::vector<std::size_t> ids = check_all(m, valid, msp::number_of_rings(3, msp::number_of_segments(6)));
+  BOOST_TEST(ids[34] != ids[0]); // the pinched triangle (face 34) is not in the disc's segment
+  check_all(m, valid);
 }
