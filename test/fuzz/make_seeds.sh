@@ -1,0 +1,196 @@
+#!/usr/bin/env bash
+# Copyright (c) 2026 The Mesh_saliency authors.
+# This file is part of the Mesh_saliency package for CGAL.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Author(s): The Mesh_saliency authors
+#
+# Writes the fuzzer's seed corpus, generated here (nothing downloaded), into DIR:
+#   test/fuzz/make_seeds.sh DIR
+# Each OFF seed is written with several last bytes, which pick the fuzzer's options
+# (see fuzz_pipeline.cpp): 'A' Surface_mesh, 2 rings; 'E' Polyhedron_3, 2 rings;
+# 'M' Polyhedron_3, 2 rings, 5 segments wanted; 'Z' Surface_mesh, 3 rings, 6 segments;
+# byte 0xC1 a Surface_mesh with removed faces.
+set -euo pipefail
+dir=${1:?usage: make_seeds.sh DIR}
+mkdir -p "$dir"
+
+seed() # name, OFF text on stdin
+{
+  local text
+  text=$(cat)
+  for knob in A E M Z $'\xc1'; do
+    printf '%s\n%s' "$text" "$knob" > "$dir/$1_$(printf '%s' "$knob" | od -An -tx1 | tr -d ' \n').off"
+  done
+}
+
+seed empty <<'END'
+OFF
+0 0 0
+END
+seed triangle <<'END'
+OFF
+3 1 0
+0 0 0
+1 0 0
+0 1 0
+3 0 1 2
+END
+seed tetrahedron <<'END'
+OFF
+4 4 0
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+END
+seed octahedron <<'END'
+OFF
+6 8 0
+1 0 0
+-1 0 0
+0 1 0
+0 -1 0
+0 0 1
+0 0 -1
+3 0 2 4
+3 2 1 4
+3 1 3 4
+3 3 0 4
+3 2 0 5
+3 1 2 5
+3 3 1 5
+3 0 3 5
+END
+seed quads <<'END'
+OFF
+8 6 0
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+4 0 3 2 1
+4 4 5 6 7
+4 0 1 5 4
+4 1 2 6 5
+4 2 3 7 6
+4 3 0 4 7
+END
+seed bowtie <<'END'
+OFF
+5 2 0
+0 0 0
+1 0 0
+1 1 0
+-1 0 0
+-1 -1 0
+3 0 1 2
+3 0 3 4
+END
+seed nonmanifold_edge <<'END'
+OFF
+5 3 0
+0 0 0
+1 0 0
+0 1 0
+0 -1 0
+0 0 1
+3 0 1 2
+3 1 0 3
+3 0 1 4
+END
+seed collinear <<'END'
+OFF
+4 2 0
+0 0 0
+1 0 0
+2 0 0
+3 0 0
+3 0 1 2
+3 0 2 3
+END
+seed nan <<'END'
+OFF
+4 4 0
+0 0 0
+1 nan 0
+0 1 0
+0 0 inf
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+END
+seed huge <<'END'
+OFF
+4 4 0
+0 0 0
+1e200 0 0
+0 1e200 0
+0 0 1e200
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+END
+seed tiny <<'END'
+OFF
+4 4 0
+0 0 0
+1e-200 0 0
+0 1e-200 0
+0 0 1e-200
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+END
+
+# A disc of 3 rings of 8 sectors, with a bump: open, one border.
+awk 'BEGIN {
+  R = 3; S = 8; pi = atan2(0, -1);
+  printf "OFF\n%d %d 0\n0 0 1\n", 1 + R * S, S + 2 * (R - 1) * S;
+  for(r = 1; r <= R; ++r) for(t = 0; t < S; ++t)
+    printf "%.6g %.6g %.6g\n", r * cos(2 * pi * t / S), r * sin(2 * pi * t / S), 1 / (1 + r * r);
+  for(t = 0; t < S; ++t) printf "3 0 %d %d\n", 1 + t, 1 + (t + 1) % S;
+  for(r = 1; r < R; ++r) for(t = 0; t < S; ++t) {
+    a = 1 + (r - 1) * S + t; b = 1 + (r - 1) * S + (t + 1) % S; c = a + S; d = b + S;
+    printf "3 %d %d %d\n3 %d %d %d\n", a, c, d, a, d, b;
+  }
+}' | seed disc
+
+# A closed cylinder with a finger on top: caps are fans around their centres.
+awk 'BEGIN {
+  S = 8; H = 4; pi = atan2(0, -1);
+  nv = 2 + (H + 1) * S; nf = 2 * S + 2 * H * S;
+  printf "OFF\n%d %d 0\n0 0 0\n0 0 %d\n", nv, nf, H + 3;
+  for(h = 0; h <= H; ++h) for(t = 0; t < S; ++t) {
+    r = (h == H) ? 0.4 : 1;
+    printf "%.6g %.6g %d\n", r * cos(2 * pi * t / S), r * sin(2 * pi * t / S), h;
+  }
+  for(t = 0; t < S; ++t) printf "3 0 %d %d\n", 2 + (t + 1) % S, 2 + t;
+  for(t = 0; t < S; ++t) printf "3 1 %d %d\n", 2 + H * S + t, 2 + H * S + (t + 1) % S;
+  for(h = 0; h < H; ++h) for(t = 0; t < S; ++t) {
+    a = 2 + h * S + t; b = 2 + h * S + (t + 1) % S; c = a + S; d = b + S;
+    printf "3 %d %d %d\n3 %d %d %d\n", a, b, d, a, d, c;
+  }
+}' | seed finger
+
+# Two tetrahedra apart: two components.
+awk 'BEGIN {
+  printf "OFF\n8 8 0\n";
+  for(k = 0; k < 2; ++k) printf "%d 0 0\n%d 0 0\n%d 1 0\n%d 0 1\n", 3 * k, 3 * k + 1, 3 * k, 3 * k;
+  for(k = 0; k < 2; ++k) { o = 4 * k; printf "3 %d %d %d\n3 %d %d %d\n3 %d %d %d\n3 %d %d %d\n", o, o+2, o+1, o, o+1, o+3, o, o+3, o+2, o+1, o+2, o+3; }
+}' | seed two_components
+
+# A .seg-like input: the pipeline also reads the bytes as a .seg file.
+printf '0\n1\n1\n0\n' > "$dir/seg_like.off"
+echo "$(ls "$dir" | wc -l) seeds in $dir"
