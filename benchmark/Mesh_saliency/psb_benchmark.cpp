@@ -42,13 +42,16 @@ const char* const usage_text =
   "usage:\n"
   "  psb_benchmark evaluate MESH.off SEG.seg REF.seg\n"
   "  psb_benchmark segment MESH.off OUT.seg [--method saliency|sdf|none] [--segments K]\n"
+  "                        [--set NAME=VALUE,...]\n"
   "  psb_benchmark run --data DIR [--ids 1-5,21,...] [--methods saliency,sdf,sdf-k,none]\n"
-  "                    [--jobs N] [--out DIR]\n"
+  "                    [--jobs N] [--out DIR] [--set NAME=VALUE,...]\n"
   "  psb_benchmark human --data DIR [--ids ...] [--jobs N] [--out DIR]\n"
   "\n"
   "DIR is the benchmark's data/ folder: off/N.off, seg/N/N_k.seg or seg/Benchmark/N/N_k.seg,\n"
   "nseg_by_model.txt. A method name with -k (run only) gets the number of segments of\n"
-  "nseg_by_model.txt. Exit status: 0 done, 1 error, 2 bad command line.\n";
+  "nseg_by_model.txt. --set changes settings of the saliency method (names as the named\n"
+  "parameters, e.g. saliency_threshold=0.4,number_of_rings=4; paper_variant=1 for the paper's\n"
+  "pipeline). Exit status: 0 done, 1 error, 2 bad command line.\n";
 
 struct Usage_error : std::runtime_error
 {
@@ -209,6 +212,8 @@ int segment(const Arguments& args)
     throw Usage_error("segment takes MESH.off OUT.seg");
   const psb::Segmentation_method& method = available_method(args.get("--method", default_method()));
   const std::size_t target = args.get_count("--segments", 0, 1);
+  if(args.has("--set"))
+    psb::parse_saliency_overrides(args.get("--set", ""));
   if(target > 0 && !method.takes_target)
     throw Usage_error("method '" + method.name + "' does not take --segments");
   const Mesh m = read_mesh(args.positional()[0]);
@@ -463,6 +468,8 @@ int run(const Arguments& args, const std::string& command)
   const std::vector<Run_method> methods = parse_methods(args.get("--methods", "sdf,sdf-k,none"));
   const std::size_t jobs = args.get_count("--jobs", 1, 1);
   const std::filesystem::path out = args.get("--out", "psb_results");
+  if(args.has("--set"))
+    psb::parse_saliency_overrides(args.get("--set", ""));
   const std::vector<int> models = selected_models(data, args);
   psb::cpu_clock() = jobs > 1 ? psb::Cpu_clock::thread : psb::Cpu_clock::process;
 
@@ -679,9 +686,9 @@ int main(int argc, char** argv)
     if(command == "evaluate")
       return evaluate(Arguments(argc, argv, 2, {}));
     if(command == "segment")
-      return segment(Arguments(argc, argv, 2, {"--method", "--segments"}));
+      return segment(Arguments(argc, argv, 2, {"--method", "--segments", "--set"}));
     if(command == "run")
-      return run(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--jobs", "--out"}),
+      return run(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--jobs", "--out", "--set"}),
                  command_line(argc, argv));
     if(command == "human")
       return human(Arguments(argc, argv, 2, {"--data", "--ids", "--jobs", "--out"}), command_line(argc, argv));

@@ -11,9 +11,62 @@
 
 #include <CGAL/saliency_segmentation.h>
 
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace psb {
+
+// Settings of the saliency method that differ from the package's defaults, from the
+// driver's `--set name=value,...` option (for measuring parameters; see benchmark/README.md).
+inline std::map<std::string, double>& saliency_overrides()
+{
+  static std::map<std::string, double> overrides;
+  return overrides;
+}
+
+inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation_settings& s)
+{
+  using CGAL::Mesh_saliency::Segmentation_variant;
+  for(const auto& [name, value] : saliency_overrides())
+  {
+    if(name == "saliency_threshold") s.saliency_threshold = value;
+    else if(name == "minimum_part_size") s.minimum_part_size = value;
+    else if(name == "maximum_number_of_segments") s.maximum_number_of_segments = std::size_t(value);
+    else if(name == "effective_area_weight") s.effective_area_weight = value;
+    else if(name == "fuzzy_region_depth") s.fuzzy_region_depth = unsigned(value);
+    else if(name == "maximum_iteration_depth") s.maximum_iteration_depth = std::size_t(value);
+    else if(name == "concavity_threshold") s.concavity_threshold = value;
+    else if(name == "paper_variant") s.variant = value != 0 ? Segmentation_variant::PAPER : Segmentation_variant::MINIMA_RULE;
+    else if(name == "number_of_rings") s.saliency.number_of_rings = int(value);
+    else if(name == "protrusion_weight") s.saliency.protrusion_weight = value;
+    else if(name == "boundary_weight") s.saliency.boundary_weight = value;
+    else if(name == "part_size_weight") s.saliency.part_size_weight = value;
+    else if(name == "convex_protrusion_only") s.saliency.convex_protrusion_only = value != 0;
+    else throw std::invalid_argument("unknown saliency setting '" + name + "'");
+  }
+  s.check("psb_benchmark --set");
+}
+
+// Parses "name=value,name=value" into saliency_overrides().
+inline void parse_saliency_overrides(const std::string& text)
+{
+  std::size_t start = 0;
+  while(start < text.size())
+  {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    const std::size_t eq = item.find('=');
+    if(eq == std::string::npos)
+      throw std::invalid_argument("--set needs name=value items, not '" + item + "'");
+    saliency_overrides()[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
+    start = end + 1;
+  }
+  CGAL::Mesh_saliency::internal::Segmentation_settings check;
+  apply_saliency_overrides(check); // reject unknown names and invalid values before any work
+}
 
 // The package's segmentation with its defaults, its phases timed apart: "saliency" (the
 // mesh copy and the vertex saliency), then the four segmentation phases.
@@ -25,7 +78,8 @@ std::size_t segment_with_saliency(const Mesh& mesh, std::vector<std::size_t>& se
   namespace msi = CGAL::Mesh_saliency::internal;
   const char* name = "psb_benchmark saliency";
   const auto np = ms::parameters::number_of_segments(target_segments);
-  const msi::Segmentation_settings settings = msi::segmentation_settings(np, name);
+  msi::Segmentation_settings settings = msi::segmentation_settings(np, name);
+  apply_saliency_overrides(settings);
   msi::Mesh_arrays arrays;
   std::vector<double> saliency;
   timings.measure("saliency", [&] {

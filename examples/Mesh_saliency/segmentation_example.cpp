@@ -52,15 +52,16 @@ int main(int argc, char* argv[])
   timer.stop();
 
   std::vector<double> area(count, 0.0);
-  std::vector<std::size_t> faces_in(count, 0);
+  std::vector<std::size_t> faces_in(count, 0), ids;
   auto colors = mesh.add_property_map<face_descriptor, CGAL::IO::Color>("f:color").first;
   for(face_descriptor f : faces(mesh))
   {
     area[segment_ids[f]] += CGAL::Polygon_mesh_processing::face_area(f, mesh);
     ++faces_in[segment_ids[f]];
     colors[f] = ms::segment_color(segment_ids[f]);
+    ids.push_back(segment_ids[f]); // in face order, the order of the .seg file
   }
-  mesh.remove_property_map(segment_ids); // keep the PLY to positions, faces and colours
+  mesh.remove_property_map(segment_ids); // the PLY gets positions, faces and colours only
   std::ofstream out(ply, std::ios::binary);
   CGAL::IO::set_binary_mode(out);
   if(!CGAL::IO::write_PLY(out, mesh))
@@ -68,10 +69,6 @@ int main(int argc, char* argv[])
     std::cerr << "Error: cannot write " << ply << "\n";
     return EXIT_FAILURE;
   }
-  std::vector<std::size_t> ids;
-  segment_ids = mesh.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
-  ms::segmentation_via_saliency_values(mesh, segment_ids); // deterministic: the same ids again
-  for(face_descriptor f : faces(mesh)) ids.push_back(segment_ids[f]);
   ms::write_seg(seg, ids);
 
   const double total = CGAL::Polygon_mesh_processing::area(mesh);

@@ -51,6 +51,9 @@ Segmentation_settings segmentation_settings(const NamedParameters& np, const cha
   s.maximum_iteration_depth = std::size_t(iterations);
   s.effective_area_weight =
       choose_parameter(get_parameter(np, internal_np::effective_area_weight), s.effective_area_weight);
+  s.variant = choose_parameter(get_parameter(np, internal_np::segmentation_variant), s.variant);
+  s.concavity_threshold =
+      choose_parameter(get_parameter(np, internal_np::concavity_threshold), s.concavity_threshold);
   s.check(function_name);
   return s;
 }

@@ -13,6 +13,7 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -54,12 +55,12 @@ void check_valid_segmentation(const Mesh& mesh, const std::vector<std::size_t>& 
 const std::vector<ms::Limb> four_limbs = {{{1, 1, 1}, 0.3, 1.2}, {{1, -1, -1}, 0.3, 1.0},
                                           {{-1, 1, -1}, 0.3, 1.1}, {{-1, -1, 1}, 0.3, 0.9}};
 
-BOOST_AUTO_TEST_CASE(body_with_limbs_gives_one_segment_per_limb_and_the_body)
+void check_limbs_are_segmented(ms::Segmentation_variant variant)
 {
   const Shape shape = ms::make_limbed_sphere(5, four_limbs);
   const auto mesh = to_mesh<Surface_mesh>(shape);
   std::size_t count = 0;
-  const auto ids = segment(mesh, count);
+  const auto ids = segment(mesh, count, msp::segmentation_variant(variant));
   check_valid_segmentation(mesh, ids, count);
   BOOST_TEST(count == 5u);
   // cuts near the concave creases: cut discrepancy against the known parts, in units of the
@@ -69,6 +70,61 @@ BOOST_AUTO_TEST_CASE(body_with_limbs_gives_one_segment_per_limb_and_the_body)
   BOOST_TEST_MESSAGE("cut discrepancy to the known parts: " << *cd);
   BOOST_TEST(*cd < 0.02);
   BOOST_TEST(ms::rand_index(mesh, ids, shape.part_of_triangle).error < 0.02);
+}
+
+BOOST_AUTO_TEST_CASE(body_with_limbs_gives_one_segment_per_limb_and_the_body)
+{
+  check_limbs_are_segmented(ms::Segmentation_variant::MINIMA_RULE);
+}
+
+BOOST_AUTO_TEST_CASE(the_paper_variant_finds_every_limb)
+{
+  // Without the minima rule's merging the body may stay in pieces, but every limb is a segment.
+  const Shape shape = ms::make_limbed_sphere(5, four_limbs);
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  std::size_t count = 0;
+  const auto ids = segment(mesh, count, msp::segmentation_variant(ms::Segmentation_variant::PAPER));
+  check_valid_segmentation(mesh, ids, count);
+  BOOST_TEST(count >= 5u);
+  for(std::size_t limb = 1; limb <= four_limbs.size(); ++limb)
+  {
+    std::map<std::size_t, std::size_t> overlap, size_of;
+    std::size_t limb_size = 0;
+    for(std::size_t f = 0; f < ids.size(); ++f)
+    {
+      ++size_of[ids[f]];
+      if(shape.part_of_triangle[f] == limb) { ++overlap[ids[f]]; ++limb_size; }
+    }
+    const auto best = std::max_element(overlap.begin(), overlap.end(),
+                                       [](const auto& x, const auto& y) { return x.second < y.second; });
+    BOOST_TEST_CONTEXT("limb " << limb)
+    {
+      BOOST_TEST(double(best->second) / limb_size > 0.9);
+      BOOST_TEST(double(size_of[best->first] - best->second) / limb_size < 0.1);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
+{
+  // segments: the upper and lower halves of a sphere (no concave edge between them), and the
+  // limb of a limbed sphere against its body (a concave crease between them)
+  auto merged_count = [](const Shape& shape, const std::function<bool(std::size_t)>& first) {
+    const auto mesh = to_mesh<Surface_mesh>(shape);
+    const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+    std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+    msi::Segment_table table(arrays, segment_of);
+    std::vector<msi::Index> a, b;
+    for(std::size_t f = 0; f < arrays.number_of_faces; ++f) (first(f) ? a : b).push_back(msi::Index(f));
+    table.add(a);
+    table.add(b);
+    table.merge_weak_boundaries(3.0, 16, 1);
+    return table.number_alive();
+  };
+  const Shape sphere = ms::make_icosphere(4);
+  BOOST_TEST(merged_count(sphere, [&](std::size_t f) { return sphere.points[sphere.triangles[f][0]][2] > 0; }) == 1u);
+  const Shape limbed = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.4, 1.0}});
+  BOOST_TEST(merged_count(limbed, [&](std::size_t f) { return limbed.part_of_triangle[f] == 1; }) == 2u);
 }
 
 BOOST_AUTO_TEST_CASE(target_number_of_segments_is_honoured)

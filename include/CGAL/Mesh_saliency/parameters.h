@@ -12,6 +12,22 @@
 namespace CGAL {
 namespace Mesh_saliency {
 
+/*!
+  \ingroup PkgMeshSaliencyRef
+
+  The variants of the segmentation pipeline (named parameter `segmentation_variant`).
+*/
+enum class Segmentation_variant
+{
+  /// The paper's pipeline as printed (with the slips of its algorithms corrected): grow, cut, repeat;
+  /// the remainder is the last segment.
+  PAPER,
+  /// The paper's pipeline, then, following the minima rule, adjacent segments whose shared
+  /// boundary is not concave enough (`concavity_threshold`) are merged, weakest first; with a
+  /// target count, twice as many parts are grown and the weakest boundaries merged down to the target.
+  MINIMA_RULE
+};
+
 /// \cond SKIP_IN_MANUAL
 namespace internal_np {
 enum number_of_rings_t { number_of_rings };
@@ -29,6 +45,8 @@ enum number_of_segments_t { number_of_segments };
 enum effective_area_weight_t { effective_area_weight };
 enum fuzzy_region_depth_t { fuzzy_region_depth };
 enum maximum_iteration_depth_t { maximum_iteration_depth };
+enum segmentation_variant_t { segmentation_variant };
+enum concavity_threshold_t { concavity_threshold };
 } // namespace internal_np
 /// \endcond
 
@@ -88,6 +106,11 @@ CGAL_MESH_SALIENCY_NAMED_PARAMETER(effective_area_weight)
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(fuzzy_region_depth)
 /// Maximum number of grow-and-cut iterations.
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(maximum_iteration_depth)
+
+/// The variant of the segmentation pipeline, a `CGAL::Mesh_saliency::Segmentation_variant`.
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(segmentation_variant)
+/// `Segmentation_variant::MINIMA_RULE`: the weakest boundary concavity kept between two segments, in [0, 1].
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(concavity_threshold)
 
 #undef CGAL_MESH_SALIENCY_NAMED_PARAMETER
 

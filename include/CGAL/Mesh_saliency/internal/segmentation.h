@@ -19,6 +19,7 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -31,13 +32,15 @@ namespace internal {
 
 struct Segmentation_settings
 {
-  double saliency_threshold = 0.3;       // S_T
-  double minimum_part_size = 0.01;       // PR_min
+  double saliency_threshold = 0.1;       // S_T
+  double minimum_part_size = 0.07;       // PR_min
   std::size_t maximum_number_of_segments = 16;
   std::size_t number_of_segments = 0;    // target; 0: automatic
   double effective_area_weight = 0.5;    // delta
-  unsigned fuzzy_region_depth = 4;
+  unsigned fuzzy_region_depth = 16;
   std::size_t maximum_iteration_depth = 64;
+  Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
+  double concavity_threshold = 3.0; // MINIMA_RULE: weakest boundary kept, in units of the mesh's mean edge concavity
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -57,6 +60,8 @@ struct Segmentation_settings
       fail("fuzzy_region_depth must be at least 1");
     if(maximum_iteration_depth < 1)
       fail("maximum_iteration_depth must be at least 1");
+    if(!(concavity_threshold >= 0) || !std::isfinite(concavity_threshold))
+      fail("concavity_threshold must be finite and non-negative");
     saliency.check(function_name);
   }
 };
@@ -161,6 +166,69 @@ public:
     }
   }
 
+  // Minima rule: two segments whose shared boundary is not concave are not two parts.
+  // The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds inwards, 0
+  // where it is convex; that of a boundary, its length-weighted mean over the shared edges,
+  // relative to the mean over all edges of the mesh (so that it does not depend on the
+  // sampling density). Merges, weakest first, adjacent segments whose relative boundary
+  // concavity is below `threshold` or while there are more than `maximum_count` segments,
+  // never below `minimum_count`.
+  void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count)
+  {
+    struct Boundary { double length = 0, concavity = 0; };
+    std::map<std::pair<Index, Index>, Boundary> boundaries;
+    Boundary all_edges;
+    for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
+      for(int side = 0; side < 3; ++side)
+      {
+        const Index g = mesh_.face_neighbors[f][side];
+        if(g == no_index || g < f)
+          continue;
+        const auto& fv = mesh_.face_vertices[f];
+        const double length = distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
+        const Index third = opposite_vertex(g, fv[side], fv[(side + 1) % 3]);
+        const bool concave = dot(mesh_.face_normals[f], mesh_.points[third] - mesh_.points[fv[side]]) > 0;
+        const double concavity = concave ? length * 0.5 * (1.0 - dot(mesh_.face_normals[f], mesh_.face_normals[g])) : 0.0;
+        all_edges.length += length;
+        all_edges.concavity += concavity;
+        if(segment_of_[f] == segment_of_[g] || segment_of_[f] == no_index || segment_of_[g] == no_index)
+          continue;
+        Boundary& b = boundaries[std::minmax(segment_of_[f], segment_of_[g])];
+        b.length += length;
+        b.concavity += concavity;
+      }
+    const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
+    while(!boundaries.empty())
+    {
+      auto weakest = boundaries.begin();
+      double weakest_score = std::numeric_limits<double>::infinity();
+      for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
+      {
+        const double score = (it->second.length > 0 && mean_concavity > 0)
+                                 ? it->second.concavity / it->second.length / mean_concavity
+                                 : 0.0;
+        if(score < weakest_score) { weakest_score = score; weakest = it; }
+      }
+      const std::size_t alive = number_alive();
+      if(alive <= minimum_count || (weakest_score >= threshold && alive <= maximum_count))
+        return;
+      // the smaller segment joins the larger, which keeps the larger's id
+      Index kept = weakest->first.first, gone = weakest->first.second;
+      if(area_[gone] > area_[kept]) std::swap(kept, gone);
+      merge_into(gone, kept);
+      std::map<std::pair<Index, Index>, Boundary> updated;
+      for(const auto& [key, b] : boundaries)
+      {
+        Index a = key.first == gone ? kept : key.first, c = key.second == gone ? kept : key.second;
+        if(a == c) continue;
+        Boundary& u = updated[std::minmax(a, c)];
+        u.length += b.length;
+        u.concavity += b.concavity;
+      }
+      boundaries.swap(updated);
+    }
+  }
+
   // Renumbers the surviving segments 0..n-1 in their order of creation; returns n.
   std::size_t compact()
   {
@@ -174,6 +242,13 @@ public:
   }
 
 private:
+  Index opposite_vertex(Index face, Index a, Index b) const
+  {
+    for(Index c : mesh_.face_vertices[face])
+      if(c != a && c != b) return c;
+    return a;
+  }
+
   const Mesh_arrays& mesh_;
   std::vector<Index>& segment_of_;
   std::vector<std::vector<Index>> faces_;
@@ -230,11 +305,16 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
 
   const std::size_t budget = (settings.number_of_segments > 0 ? settings.number_of_segments
                                                               : settings.maximum_number_of_segments);
+  // MINIMA_RULE grows more parts than it keeps, and then merges those that no concave
+  // boundary separates: with a target count, twice the target.
+  const bool merge_by_concavity = settings.variant == Segmentation_variant::MINIMA_RULE;
+  const std::size_t growth_budget =
+      merge_by_concavity && settings.number_of_segments > 0 ? (std::max)(2 * budget, budget + 4) : budget;
   std::vector<char> used(mesh.number_of_vertices, 0);
   const Growth_settings growth{settings.minimum_part_size};
   const Graph_cut_settings cut{settings.fuzzy_region_depth};
-  for(std::size_t iteration = 0; iteration < settings.maximum_iteration_depth && segments.size() + 1 < budget;
-      ++iteration)
+  for(std::size_t iteration = 0;
+      iteration < settings.maximum_iteration_depth && segments.size() + 1 < growth_budget; ++iteration)
   {
     std::vector<Index> candidates;
     for(Index v : features)
@@ -289,6 +369,10 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
     segments.add(std::move(component));
   // Slivers left by the cuts (below half of PR_min) join their neighbour; so do the
   // smallest segments while there are more than the budget.
+  if(merge_by_concavity)
+    segments.merge_weak_boundaries(settings.number_of_segments > 0 ? std::numeric_limits<double>::infinity()
+                                                                   : settings.concavity_threshold,
+                                   budget, settings.number_of_segments > 0 ? settings.number_of_segments : 1);
   segments.merge_small(0.5 * settings.minimum_part_size * mesh.total_area, budget);
   return segments.compact();
 }
