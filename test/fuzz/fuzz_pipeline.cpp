@@ -18,6 +18,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OFF.h>
+#include <CGAL/IO/OFF/File_scanner_OFF.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
@@ -33,7 +34,6 @@
 
 #include <boost/property_map/property_map.hpp>
 
-#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -68,24 +68,55 @@ void require(bool ok, const std::string& what)
 }
 
 // CGAL's OFF readers allocate what the header and each face's vertex count announce before
-// reading the data: "OFF 999999999 1 0" is an out-of-memory in CGAL, not in this package. So
-// inputs with an integer token above a small bound (or in binary OFF) are skipped.
-bool small_enough(const std::string& text)
+// reading the data: "OFF 999999999 1 0", or a face of 6.1e10 vertices, is an out-of-memory
+// in CGAL, not in this package (ASan's operator new aborts on it whatever its options). So a
+// first pass with CGAL's own OFF scanner, making the reader's calls in the reader's order
+// (CGAL/IO/OFF.h, read_OFF()), skips inputs announcing more elements than there are bytes.
+bool counts_fit_the_bytes(const std::string& bytes)
 {
-  if(text.find("BINARY") != std::string::npos)
+  std::istringstream is(bytes);
+  CGAL::File_scanner_OFF scanner(is, false);
+  if(is.fail())
+    return true; // the reader fails there too, before allocating
+  const std::size_t limit = bytes.size();
+  if(scanner.size_of_vertices() > limit || scanner.size_of_facets() > limit)
     return false;
-  std::istringstream in(text);
-  std::string token;
-  while(in >> token)
+  for(std::size_t i = 0; i < scanner.size_of_vertices(); ++i)
   {
-    std::size_t i = (token[0] == '-' || token[0] == '+') ? 1 : 0;
-    if(i == token.size())
-      continue;
-    bool digits = true;
-    for(std::size_t j = i; j < token.size(); ++j)
-      digits = digits && std::isdigit(static_cast<unsigned char>(token[j])) != 0;
-    if(digits && (token.size() - i > 5 || std::stol(token.substr(i)) > 20000))
+    double x = 0, y = 0, z = 0, w = 0;
+    scanner.scan_vertex(x, y, z, w);
+    if(scanner.has_normals())
+      scanner.scan_normal(x, y, z);
+    if(scanner.has_vcolors())
+    {
+      unsigned char r = 0, g = 0, b = 0;
+      scanner.scan_color(r, g, b);
+    }
+    if(scanner.has_textures())
+      scanner.scan_texture(x, y);
+    if(!is.good())
+      return true;
+  }
+  for(std::size_t i = 0; i < scanner.size_of_facets(); ++i)
+  {
+    std::size_t no = std::size_t(-1);
+    scanner.scan_facet(no, i);
+    if((!is.eof() && !is.good()) || no == std::size_t(-1))
+      return true;
+    if(no > limit)
       return false;
+    for(std::size_t j = 0; j < no; ++j)
+    {
+      std::size_t id = 0;
+      scanner.scan_facet_vertex_index(id, j + 1, i);
+      if(!is)
+        return true;
+    }
+    if(scanner.has_fcolors())
+    {
+      unsigned char r = 0, g = 0, b = 0;
+      scanner.scan_color(r, g, b);
+    }
   }
   return true;
 }
@@ -217,8 +248,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if(size == 0 || size > 16384)
     return 0;
   const std::string bytes(reinterpret_cast<const char*>(data), size);
-  if(!small_enough(bytes))
+  try
+  {
+    if(!counts_fit_the_bytes(bytes))
+      return 0;
+  }
+  catch(const std::exception&)
+  {
     return 0;
+  }
   const std::uint8_t knob = data[size - 1];
   std::istringstream in(bytes);
   Surface_mesh sm;

@@ -25,7 +25,7 @@ echo "+ fuzz_pipeline for ${seconds} s (log: $work/fuzz.log)"
 status=0
 # -rss_limit_mb: a few meshes of up to 4 KB of OFF text need far less; anything above is a leak.
 # -timeout: one input may take a second under the sanitizers, never 30.
-"$work/fuzz_pipeline" -max_total_time="$seconds" -max_len=4096 -timeout=30 -rss_limit_mb=2048 \
+"$work/fuzz_pipeline" -max_total_time="$seconds" -max_len=4096 -timeout=30 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$@" "$work/corpus" "$work/seeds" \
   > "$work/fuzz.log" 2>&1 || status=$?
 grep -E '^(stat::number_of_executed_units|stat::average_exec_per_sec|stat::new_units_added|stat::peak_rss_mb)' \
