@@ -93,9 +93,15 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
      edges (Katz and Tal 2003).
 
   The four stages repeat on the remainder until the segment budget or the iteration depth is used
-  up or no feature is left. Each connected component of what remains is then a segment. Finally,
-  segments smaller than \f$PR_{min}/2\f$ of the mesh area, and then the smallest ones while there are
-  more than the budget, are merged into the neighbour with which they share the longest boundary.
+  up or no feature is left. Each connected component of what remains is then a segment. With the
+  default variant `Segmentation_variant::MINIMA_RULE`, adjacent segments whose shared boundary is not
+  concave enough are then merged, weakest boundary first (the minima rule: parts meet at concave
+  creases); with a target count, twice the target is grown and the weakest boundaries merged down to it.
+  Finally, segments smaller than \f$PR_{min}/2\f$ of the mesh area, and then the smallest ones while
+  there are more than the budget, are merged into the neighbour with which they share the longest boundary.
+
+  The defaults were chosen by measurement on the Princeton benchmark's development split (95 models),
+  see `benchmark/README.md`; they are not tuned to any model or category.
 
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
@@ -116,12 +122,12 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
     \cgalParamNBegin{saliency_threshold}
       \cgalParamDescription{\f$S_T\f$: minimum saliency of a feature point}
       \cgalParamType{`double` in [0, 1)}
-      \cgalParamDefault{0.3}
+      \cgalParamDefault{0.1}
     \cgalParamNEnd
     \cgalParamNBegin{minimum_part_size}
       \cgalParamDescription{\f$PR_{min}\f$: relative effective area a part reaches before saliency decides its growth}
       \cgalParamType{`double` in [0, 1)}
-      \cgalParamDefault{0.01}
+      \cgalParamDefault{0.07}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_number_of_segments}
       \cgalParamDescription{the segment budget when no target is given}
@@ -143,7 +149,20 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
     \cgalParamNBegin{fuzzy_region_depth}
       \cgalParamDescription{number of face rings on each side of a part boundary that the minimum cut may move it}
       \cgalParamType{integer in [1, 64]}
-      \cgalParamDefault{4}
+      \cgalParamDefault{16}
+    \cgalParamNEnd
+    \cgalParamNBegin{segmentation_variant}
+      \cgalParamDescription{`Segmentation_variant::PAPER` for the paper's pipeline alone, `Segmentation_variant::MINIMA_RULE`
+                            for the paper's pipeline followed by the merging of segments without a concave boundary}
+      \cgalParamType{`CGAL::Mesh_saliency::Segmentation_variant`}
+      \cgalParamDefault{`Segmentation_variant::MINIMA_RULE`}
+    \cgalParamNEnd
+    \cgalParamNBegin{concavity_threshold}
+      \cgalParamDescription{with `MINIMA_RULE` and no target count: two adjacent segments stay apart if the length-weighted
+                            mean concavity \f$(1-\cos\theta)/2\f$ of their shared edges (0 on convex edges) is at least this
+                            many times the mean over all edges of the mesh}
+      \cgalParamType{`double`, non-negative}
+      \cgalParamDefault{3}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_iteration_depth}
       \cgalParamDescription{maximum number of grow-and-cut iterations}
