@@ -26,6 +26,36 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
                        PASS_REGULAR_EXPRESSION "\"method\": \"saliency\", \"faces\": 4, \"segments\": [1-4], \"phases\": {\"saliency\": {")
 endif()
 
+# `run` over a tiny generated data folder with broken models: model 2 is not an OFF file,
+# model 3 is made of quads, one of the two human segmentations of model 4 has the wrong
+# number of lines, model 5 has no file. Each is reported and counted, the run goes on, and
+# results.csv has one row per model and method, the failures with their reason.
+if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
+  set(_psb_broken "${CMAKE_CURRENT_BINARY_DIR}/psb_broken")
+  set(_octahedron "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n")
+  file(REMOVE_RECURSE "${_psb_broken}")
+  file(WRITE "${_psb_broken}/data/off/1.off" "${_octahedron}")
+  file(WRITE "${_psb_broken}/data/off/2.off" "this is not an OFF file\n")
+  file(WRITE "${_psb_broken}/data/off/3.off"
+       "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
+  file(WRITE "${_psb_broken}/data/off/4.off" "${_octahedron}")
+  foreach(_model 1 2 3 4)
+    file(WRITE "${_psb_broken}/data/seg/${_model}/${_model}_0.seg" "0\n0\n0\n0\n1\n1\n1\n1\n")
+  endforeach()
+  file(WRITE "${_psb_broken}/data/seg/1/1_1.seg" "0\n1\n0\n1\n0\n1\n0\n1\n")
+  file(WRITE "${_psb_broken}/data/seg/4/4_1.seg" "0\n1\n2\n")
+  file(WRITE "${_psb_broken}/data/nseg_by_model.txt" "2\n2\n2\n2\n2\n")
+  add_test(NAME psb_benchmark_run_broken_models
+           COMMAND psb_benchmark run --data "${_psb_broken}/data" --ids 1-5 --methods none,saliency
+                   --out "${_psb_broken}/out")
+  set_tests_properties(psb_benchmark_run_broken_models PROPERTIES
+                       PASS_REGULAR_EXPRESSION "Problems: 4 in 4 of 5 models\\.")
+  add_test(NAME psb_benchmark_run_broken_models_csv
+           COMMAND ${CMAKE_COMMAND} -E cat "${_psb_broken}/out/results.csv")
+  set_tests_properties(psb_benchmark_run_broken_models_csv PROPERTIES DEPENDS psb_benchmark_run_broken_models
+    PASS_REGULAR_EXPRESSION "\n1,Human,none,ok,8,2,0,1,[^\n]*\n1,Human,saliency,ok,8,2,0,[1-8],[^\n]*\n2,Human,none,error,0,0,[^\n]*model not loaded: [^\n]*cannot read the mesh[^\n]*\n2,Human,saliency,error[^\n]*\n3,Human,none,error,[^\n]*not a triangle mesh[^\n]*\n3,Human,saliency,error[^\n]*\n4,Human,none,ok,8,1,[^\n]*\n4,Human,saliency,ok,8,1,[^\n]*\n5,Human,none,error,[^\n]*no such file[^\n]*\n5,Human,saliency,error[^\n]*\n$")
+endif()
+
 # Speed of the vertex saliency (see benchmark/README.md); CI runs it once on small meshes.
 mesh_saliency_program(vertex_saliency_speed vertex_saliency_speed.cpp)
 add_test(NAME vertex_saliency_speed_smoke COMMAND vertex_saliency_speed --max-level 5)

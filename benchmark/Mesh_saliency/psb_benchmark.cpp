@@ -331,7 +331,7 @@ void run_model(const psb::Dataset& data, int model, const std::vector<Run_method
   {
     r.problems.push_back(e.what());
     for(Method_result& m : r.methods)
-      m.message = "model not loaded";
+      m.message = std::string("model not loaded: ") + e.what();
     return;
   }
   r.ok = true;
@@ -357,6 +357,11 @@ void run_model(const psb::Dataset& data, int model, const std::vector<Run_method
     {
       m.message = e.what();
       r.problems.push_back(methods[i].name + ": " + e.what());
+    }
+    catch(...)
+    {
+      m.message = "an exception that is not a std::exception";
+      r.problems.push_back(methods[i].name + ": " + m.message);
     }
   }
 }
@@ -387,9 +392,11 @@ void human_model(const psb::Dataset& data, int model, Model_result& r)
   }
 }
 
-// Runs `work` on every model, `jobs` at a time, with a progress line on stderr.
-template <class Work>
-std::vector<Model_result> for_each_model(const std::vector<int>& models, std::size_t jobs, Work work)
+// Runs `work` on every model, `jobs` at a time, with a progress line on stderr, then
+// `done(i, results)` under the progress lock (results[j] is complete for every j done so far).
+// An exception escaping `work` is a problem of that model: it would end the whole run.
+template <class Work, class Done>
+std::vector<Model_result> for_each_model(const std::vector<int>& models, std::size_t jobs, Work work, Done done_hook)
 {
   std::vector<Model_result> results(models.size());
   std::atomic<std::size_t> next(0);
@@ -400,8 +407,22 @@ std::vector<Model_result> for_each_model(const std::vector<int>& models, std::si
   auto worker = [&] {
     for(std::size_t i; (i = next++) < models.size();)
     {
-      work(models[i], results[i]);
+      try
+      {
+        work(models[i], results[i]);
+      }
+      catch(const std::exception& e)
+      {
+        results[i].model = models[i];
+        results[i].problems.push_back(std::string("failed: ") + e.what());
+      }
+      catch(...)
+      {
+        results[i].model = models[i];
+        results[i].problems.push_back("failed: an exception that is not a std::exception");
+      }
       const std::lock_guard<std::mutex> lock(progress_mutex);
+      done_hook(i, results);
       ++done;
       if(!results[i].problems.empty())
         ++failed;
@@ -458,6 +479,42 @@ void print_problems(std::ostream& out, const std::vector<Model_result>& results)
       out << "- model " << r.model << ": " << p << "\n";
 }
 
+// results.csv: a row per method for each model with done[i]; the rows of a method that failed
+// say "error" and why.
+void write_results_csv(const std::filesystem::path& path, const std::vector<Run_method>& methods,
+                       const std::vector<Model_result>& results, const std::vector<char>& done)
+{
+  psb::write_file_atomically(path, [&](std::ostream& o) {
+    o << "model,category,method,status,faces,humans,target,segments,cd";
+    for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+      o << "," << psb::metric_key(m);
+    o << ",wall_total,cpu_total,message\n";
+    for(std::size_t j = 0; j < results.size(); ++j)
+      for(std::size_t i = 0; i < methods.size() && done[j]; ++i)
+      {
+        const Model_result& r = results[j];
+        const Method_result m = i < r.methods.size() ? r.methods[i] : Method_result();
+        o << r.model << "," << psb::category_of(r.model) << "," << methods[i].name << ","
+          << (m.ok ? "ok" : "error") << "," << r.faces << "," << r.humans << "," << m.target << ","
+          << m.segments << "," << (m.ok ? psb::csv_number(m.scores.cd) : "");
+        for(int k = 0; k < psb::NUMBER_OF_METRICS; ++k)
+          o << "," << (m.ok ? psb::csv_number(m.scores.value[k]) : "");
+        double w = 0, c = 0;
+        for(const psb::Phase& p : m.timings.phases())
+          if(p.name == "total")
+          {
+            w = p.wall;
+            c = p.cpu;
+          }
+        std::string message = m.message;
+        if(message.empty() && !m.ok)
+          for(const std::string& p : r.problems)
+            message += (message.empty() ? "" : "; ") + p;
+        o << "," << psb::csv_number(w) << "," << psb::csv_number(c) << "," << psb::csv_field(message) << "\n";
+      }
+  });
+}
+
 int run(const Arguments& args, const std::string& command)
 {
   if(!args.positional().empty())
@@ -474,8 +531,22 @@ int run(const Arguments& args, const std::string& command)
   psb::cpu_clock() = jobs > 1 ? psb::Cpu_clock::thread : psb::Cpu_clock::process;
 
   const double wall0 = psb::wall_seconds();
+  // results.csv is rewritten (atomically) after each model: a run that is killed keeps the
+  // rows of the models done.
+  std::vector<char> done(models.size(), 0);
   const std::vector<Model_result> results = for_each_model(
-    models, jobs, [&](int model, Model_result& r) { run_model(data, model, methods, out, r); });
+    models, jobs, [&](int model, Model_result& r) { run_model(data, model, methods, out, r); },
+    [&](std::size_t i, const std::vector<Model_result>& so_far) {
+      done[i] = 1;
+      try
+      {
+        write_results_csv(out / "results.csv", methods, so_far, done);
+      }
+      catch(const std::exception& e)
+      {
+        std::cerr << "psb_benchmark: " << e.what() << "\n";
+      }
+    });
   const double wall = psb::wall_seconds() - wall0;
 
   // Mean over models, overall and per category, per method.
@@ -552,30 +623,7 @@ int run(const Arguments& args, const std::string& command)
   std::cout << report.str();
 
   psb::write_file_atomically(out / "results.md", [&](std::ostream& o) { o << report.str(); });
-  psb::write_file_atomically(out / "results.csv", [&](std::ostream& o) {
-    o << "model,category,method,status,faces,humans,target,segments,cd";
-    for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
-      o << "," << psb::metric_key(m);
-    o << ",wall_total,cpu_total,message\n";
-    for(const Model_result& r : results)
-      for(std::size_t i = 0; i < methods.size(); ++i)
-      {
-        const Method_result& m = r.methods[i];
-        o << r.model << "," << psb::category_of(r.model) << "," << methods[i].name << ","
-          << (m.ok ? "ok" : "error") << "," << r.faces << "," << r.humans << "," << m.target << ","
-          << m.segments << "," << (m.ok ? psb::csv_number(m.scores.cd) : "");
-        for(int k = 0; k < psb::NUMBER_OF_METRICS; ++k)
-          o << "," << (m.ok ? psb::csv_number(m.scores.value[k]) : "");
-        double w = 0, c = 0;
-        for(const psb::Phase& p : m.timings.phases())
-          if(p.name == "total")
-          {
-            w = p.wall;
-            c = p.cpu;
-          }
-        o << "," << psb::csv_number(w) << "," << psb::csv_number(c) << "," << psb::csv_field(m.message) << "\n";
-      }
-  });
+  write_results_csv(out / "results.csv", methods, results, std::vector<char>(results.size(), 1));
   psb::write_file_atomically(out / "timings.csv", [&](std::ostream& o) {
     o << "model,method,phase,wall,cpu\n";
     for(const Model_result& r : results)
@@ -620,7 +668,8 @@ int human(const Arguments& args, const std::string& command)
 
   const double wall0 = psb::wall_seconds();
   const std::vector<Model_result> results =
-    for_each_model(models, jobs, [&](int model, Model_result& r) { human_model(data, model, r); });
+    for_each_model(models, jobs, [&](int model, Model_result& r) { human_model(data, model, r); },
+                   [](std::size_t, const std::vector<Model_result>&) {});
   const double wall = psb::wall_seconds() - wall0;
 
   std::vector<std::string> categories;
