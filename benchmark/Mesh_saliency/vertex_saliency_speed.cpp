@@ -1,6 +1,7 @@
 // Speed of vertex_saliency_values(), in ns per vertex, on generated meshes of growing size
 // (or on a given mesh, Loop-subdivided), with CGAL's compute_vertex_normals() on the same
-// mesh in the same run as the baseline.
+// mesh in the same run as the baseline ("ratio" = saliency time / normals time), and the
+// speed-up of CGAL::Parallel_if_available_tag over the sequential run.
 //   vertex_saliency_speed [--max-level L] [--rings k] [--warm] [mesh.off [subdivisions]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -51,11 +52,15 @@ void measure(const std::string& name, const Mesh& mesh, int rings)
                                         repetitions);
   const double t_saliency =
       best_seconds([&] { ms::vertex_saliency_values(mesh, saliency, msp::number_of_rings(rings)); }, repetitions);
+  const double t_parallel = best_seconds(
+      [&] { ms::vertex_saliency_values<CGAL::Parallel_if_available_tag>(mesh, saliency, msp::number_of_rings(rings)); },
+      repetitions);
   const double nv = double(num_vertices(mesh));
   std::cout << std::left << std::setw(28) << name << std::right << std::setw(10) << num_faces(mesh)
             << std::setw(10) << num_vertices(mesh) << std::setw(6) << rings << std::fixed << std::setprecision(0)
             << std::setw(12) << 1e9 * t_saliency / nv << std::setw(12) << 1e9 * t_normals / nv
-            << std::setprecision(2) << std::setw(10) << t_saliency / t_normals << "\n";
+            << std::setprecision(2) << std::setw(10) << t_saliency / t_normals << std::setprecision(0) << std::setw(12)
+            << 1e9 * t_parallel / nv << std::setprecision(2) << std::setw(10) << t_saliency / t_parallel << "\n";
 }
 
 // Cost of touching fresh memory on this machine, in ns per byte: on virtual machines a
@@ -95,7 +100,7 @@ int main(int argc, char* argv[])
   }
   std::cout << std::left << std::setw(28) << "mesh" << std::right << std::setw(10) << "faces" << std::setw(10)
             << "vertices" << std::setw(6) << "k" << std::setw(12) << "ns/vertex" << std::setw(12) << "normals"
-            << std::setw(10) << "ratio" << "\n";
+            << std::setw(10) << "ratio" << std::setw(12) << "parallel" << std::setw(10) << "speed-up" << "\n";
   if(!file.empty())
   {
     Mesh mesh;

@@ -14,7 +14,10 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <CGAL/tags.h>
+
 #include <algorithm>
+#include <type_traits>
 #include <utility>
 
 namespace CGAL {
@@ -57,6 +60,8 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
     and a face outside it (Eq. 14); border edges of open meshes do not count.
   - \f$RS\f$: area of \f$R_k(v)\f$ divided by the area of the mesh (Eq. 13).
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
+          `CGAL::Parallel_if_available_tag`; the values are the same whichever is chosen
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `WritablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
@@ -120,17 +125,22 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
   Complexity: \f$O(\sum_v |R_k(v)|)\f$ time, that is linear in the number of vertices for a
   fixed \f$k\f$ and bounded valence, and \f$O(n)\f$ extra memory.
 */
-template <class TriangleMesh, class VertexSaliencyMap,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class VertexSaliencyMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::pair<double, double> vertex_saliency_values(const TriangleMesh& tm, VertexSaliencyMap saliency,
                                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "CGAL::Parallel_tag needs TBB; use CGAL::Parallel_if_available_tag to fall back to sequential");
+#endif
   const char* name = "CGAL::Mesh_saliency::vertex_saliency_values";
   const internal::Saliency_settings settings = internal::saliency_settings(np, name);
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
 
   internal::Vertex_factors factors;
-  const std::vector<double> values = internal::compute_vertex_saliency(mesh, settings, factors);
+  const std::vector<double> values = internal::compute_vertex_saliency(
+      mesh, settings, factors, std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
 
   const auto vim = get_initialized_vertex_index_map(tm, np);
   for(auto v : vertices(tm))

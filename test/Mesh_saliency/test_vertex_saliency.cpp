@@ -218,3 +218,26 @@ BOOST_AUTO_TEST_CASE(bad_input_is_reported)
   mesh.point(*vertices(mesh).begin()) = Kernel::Point_3(std::nan(""), 0, 0);
   BOOST_CHECK_THROW(ms::vertex_saliency_values(mesh, m), std::invalid_argument);
 }
+
+BOOST_AUTO_TEST_CASE(parallel_values_equal_sequential_ones)
+{
+  // large enough (10,242 vertices) for the parallel path to split the work
+  const auto mesh = to_mesh<Surface_mesh>(ms::make_default_shape());
+  auto sequential = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+  auto parallel = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+  auto fallback = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+  const auto r1 = ms::vertex_saliency_values<CGAL::Sequential_tag>(mesh, sequential);
+  const auto r2 = ms::vertex_saliency_values<CGAL::Parallel_if_available_tag>(mesh, parallel);
+#ifdef CGAL_LINKED_WITH_TBB
+  ms::vertex_saliency_values<CGAL::Parallel_tag>(mesh, fallback);
+#else
+  ms::vertex_saliency_values<CGAL::Parallel_if_available_tag>(mesh, fallback);
+#endif
+  BOOST_TEST(r1.first == r2.first);
+  BOOST_TEST(r1.second == r2.second);
+  for(auto v : vertices(mesh))
+  {
+    BOOST_REQUIRE_EQUAL(get(sequential, v), get(parallel, v));
+    BOOST_REQUIRE_EQUAL(get(sequential, v), get(fallback, v));
+  }
+}

@@ -13,6 +13,13 @@
 #include <CGAL/Mesh_saliency/internal/rings.h>
 #include <CGAL/Mesh_saliency/parameters.h>
 
+#include <CGAL/use.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/parallel_for.h>
+#  include <tbb/task_arena.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -88,11 +95,10 @@ inline double outward_orientation(const Mesh_arrays& mesh)
   return six_volume < 0 ? -1.0 : 1.0;
 }
 
-inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings,
+inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings, double orientation,
                                    std::size_t first, std::size_t last, Vertex_factors& out)
 {
   K_ring ring(mesh);
-  const double orientation = outward_orientation(mesh);
   const double inverse_total_area = mesh.total_area > 0 ? 1.0 / mesh.total_area : 0.0;
   for(std::size_t v = first; v < last; ++v)
   {
@@ -132,16 +138,43 @@ inline void normalize_min_max(std::vector<double>& values, const std::vector<cha
     values[i] = (has_ring[i] && range > 0) ? (values[i] - lo) / range : 0.0;
 }
 
-// Computes the normalised factors and the saliency of every vertex, indexed as in `mesh`.
-inline std::vector<double> compute_vertex_saliency(const Mesh_arrays& mesh, const Saliency_settings& settings,
-                                                   Vertex_factors& factors)
+// The raw factors of every vertex, with TBB if `parallel` (and TBB is linked): every vertex
+// is computed on its own, so the values are the same as sequentially.
+inline void compute_all_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings,
+                                       Vertex_factors& factors, bool parallel)
 {
   const std::size_t n = mesh.number_of_vertices;
   factors.protrusion.resize(n);
   factors.boundary_strength.resize(n);
   factors.relative_size.resize(n);
   factors.has_ring.resize(n);
-  compute_vertex_factors(mesh, settings, 0, n, factors);
+  const double orientation = outward_orientation(mesh);
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel && n > 4096)
+  {
+    // Blocks of vertices, each with its own ring scratch space: K_ring allocates O(n), so
+    // blocks are few (two per thread) rather than one per vertex.
+    const std::size_t blocks = 2 * std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
+    const std::size_t block_size = (n + blocks - 1) / blocks;
+    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+      const std::size_t first = b * block_size, last = (std::min)(n, first + block_size);
+      if(first < last)
+        compute_vertex_factors(mesh, settings, orientation, first, last, factors);
+    });
+    return;
+  }
+#else
+  CGAL_USE(parallel);
+#endif
+  compute_vertex_factors(mesh, settings, orientation, 0, n, factors);
+}
+
+// Computes the normalised factors and the saliency of every vertex, indexed as in `mesh`.
+inline std::vector<double> compute_vertex_saliency(const Mesh_arrays& mesh, const Saliency_settings& settings,
+                                                   Vertex_factors& factors, bool parallel = false)
+{
+  const std::size_t n = mesh.number_of_vertices;
+  compute_all_vertex_factors(mesh, settings, factors, parallel);
 
   // Range floors: PD 1/2 is a hemispherical cap (tan(pi/4)/2); BS 0.1 a mean dihedral
   // angle of 37 degrees; ring sizes vary with the sampling, so RS is floored at its mean.
