@@ -68,6 +68,10 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
   \tparam NamedParameters a sequence of named parameters
 
   \param tm the mesh; it may be open, have several connected components and isolated vertices
+         (the coordinates of an isolated vertex are checked, not used). Faces of zero area count
+         for nothing (a mesh of only zero-area faces gives 0 everywhere); coordinates of any
+         magnitude give the values of the same mesh scaled to unit size. At a non-manifold
+         (pinched) vertex, the neighbourhood is what the halfedge circulation around it reaches.
   \param saliency receives \f$VS(v) \in [0, 1]\f$ for every vertex; 0 for an isolated vertex.
          Higher is more salient.
   \param np an optional sequence of named parameters among the ones listed below;
@@ -119,8 +123,11 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
   \returns the minimum and maximum saliency written (both 0 for a mesh without faces).
 
   \throws std::invalid_argument if a face is not a triangle, a coordinate is not finite,
-          `number_of_rings < 1`, or a weight is negative, not finite, or all weights are zero.
-          Nothing is written then.
+          `number_of_rings < 1`, a weight is negative, not finite, or all weights are zero, or an
+          index map does not number the vertices (faces) 0 to `num_vertices(tm) - 1`
+          (`num_faces(tm) - 1`), as for a `CGAL::Surface_mesh` with removed elements before
+          `collect_garbage()`. The message starts with the function's name and names the
+          problem. Nothing is written then.
 
   Complexity: \f$O(\sum_v |R_k(v)|)\f$ time, that is linear in the number of vertices for a
   fixed \f$k\f$ and bounded valence, and \f$O(n)\f$ extra memory.

@@ -110,8 +110,10 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
           `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value
   \tparam NamedParameters a sequence of named parameters
 
-  \param tm the mesh
-  \param saliency the vertex saliency, as computed by `vertex_saliency_values()` (values in [0, 1])
+  \param tm the mesh, with the same latitude as for `vertex_saliency_values()`; no segment spans two
+         connected components
+  \param saliency the vertex saliency, as computed by `vertex_saliency_values()` (values in [0, 1];
+         any finite values are accepted)
   \param segment_ids receives the segment id of every face, in [0, n); ids number the parts in the
          order they were grown, then the pieces of the remainder in the order of their first face.
          Every segment is edge-connected.
@@ -174,7 +176,8 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   \returns the number of segments n: 0 for a mesh without faces, otherwise at least the number of
            connected components; at most the budget unless the mesh has more components than that.
   \throws std::invalid_argument on a non-triangle face, a non-finite coordinate or saliency value,
-          or an invalid parameter; nothing is written then.
+          an invalid parameter (NaN included), or an index map as refused by `vertex_saliency_values()`;
+          the message names the function and the problem, and nothing is written then.
 
   Complexity: \f$O(n \log n)\f$-like in practice for \f$n\f$ faces: each stage is linear in the faces it
   touches, the feature pairing quadratic in the (few) features.
@@ -218,8 +221,8 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
             those of `segmentation_from_saliency_values()`
 
   \returns the number of segments; see `segmentation_from_saliency_values()` for the ids written.
-  \throws std::invalid_argument on a non-triangle face, a non-finite coordinate or an invalid
-          parameter; nothing is written then.
+  \throws std::invalid_argument in the cases of `vertex_saliency_values()` and of
+          `segmentation_from_saliency_values()`; nothing is written then.
 
   Complexity: that of `vertex_saliency_values()` plus that of `segmentation_from_saliency_values()`.
 */

@@ -77,7 +77,8 @@ public:
       \cgalParamNEnd
     \cgalNamedParamsEnd
 
-    \throws std::invalid_argument on a non-triangle face, a non-finite coordinate, or invalid weights.
+    \throws std::invalid_argument on a non-triangle face, a non-finite coordinate, invalid weights or
+            `effective_area_weight`, or an index map as refused by `vertex_saliency_values()`.
 
     Complexity: \f$O(n)\f$ time and memory for a mesh with \f$n\f$ faces; then \f$O(1)\f$ per
     `insert()`, `remove()`, `contains()` and `saliency_with()`.

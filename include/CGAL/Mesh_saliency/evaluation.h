@@ -244,8 +244,11 @@ public:
       \cgalParamNEnd
     \cgalNamedParamsEnd
 
-    \throws std::invalid_argument if `tm` has no face, is not a triangle mesh, has zero
-      total area, or an index map is not a bijection onto \f$[0, n)\f$.
+    \throws std::invalid_argument if `tm` has no face, is not a triangle mesh, has a total area
+      that is zero (all faces degenerate, or coordinates below about 1e-160) or not finite (a
+      non-finite coordinate in a face, or coordinates above about 1e150), or an index map is not
+      a bijection onto \f$[0, n)\f$ (as for a `CGAL::Surface_mesh` with removed elements before
+      `collect_garbage()`). The coordinates of isolated vertices are not used.
 
     Complexity: \f$O(n + e \log e)\f$ for \f$n\f$ faces and \f$e\f$ edges.
   */
@@ -372,8 +375,8 @@ private:
     reach a cut vertex of the other. Cut vertices of a connected component that has no
     cut in the other segmentation are left out of the mean.
 
-  \throws std::invalid_argument if `tm` has no face, is not a triangle mesh or has zero
-    area, or if a `std::vector` of ids does not have one entry per face.
+  \throws std::invalid_argument in the cases of the `Segmentation_evaluator` constructor, or if a
+    `std::vector` of ids does not have one entry per face.
 
   Complexity: \f$O(n \log n + e \log e)\f$: one multi-source Dijkstra search
   (`boost::dijkstra_shortest_paths`) from each cut.

@@ -170,8 +170,11 @@ read_seg(const std::string& filename,
 
   \returns the number of segments, taken as the largest id plus one
 
-  \throws Seg_io_error when the file cannot be opened, a line is malformed, or the number of
-    lines differs from `num_faces(tm)`; the map is then left unchanged.
+  \throws Seg_io_error when the file cannot be opened, a line is malformed, the number of
+    lines differs from `num_faces(tm)`, or an id does not fit the map's value type or is
+    `std::numeric_limits<std::size_t>::max()` (the number of segments would overflow); the map
+    is then left unchanged. Control and non-ASCII bytes of a malformed line appear in the
+    message as hexadecimal escapes.
 */
 template <class TriangleMesh, class FaceSegmentMap>
 std::size_t read_seg(const std::string& filename, const TriangleMesh& tm, FaceSegmentMap segment_ids)
