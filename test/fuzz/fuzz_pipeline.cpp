@@ -71,8 +71,9 @@ void require(bool ok, const std::string& what)
 // reading the data: "OFF 999999999 1 0", or a face of 6.1e10 vertices, is an out-of-memory
 // in CGAL, not in this package (ASan's operator new aborts on it whatever its options). So a
 // first pass with CGAL's own OFF scanner, making the reader's calls in the reader's order
-// (CGAL/IO/OFF.h, read_OFF()), skips inputs announcing more elements than there are bytes.
-bool counts_fit_the_bytes(const std::string& bytes)
+// (CGAL/IO/OFF.h, read_OFF()), skips inputs announcing more elements than there are bytes,
+// and those that reach a known bug of the scanner.
+bool fit_for_cgal_reader(const std::string& bytes)
 {
   std::istringstream is(bytes);
   CGAL::File_scanner_OFF scanner(is, false);
@@ -80,6 +81,10 @@ bool counts_fit_the_bytes(const std::string& bytes)
     return true; // the reader fails there too, before allocating
   const std::size_t limit = bytes.size();
   if(scanner.size_of_vertices() > limit || scanner.size_of_facets() > limit)
+    return false;
+  // CGAL 5.5's scanner reads texture coordinates past the end of a malformed STOFF vertex
+  // line (File_scanner_OFF::scan_texture(), entries[first_texture_index]): not this package.
+  if(scanner.has_textures())
     return false;
   for(std::size_t i = 0; i < scanner.size_of_vertices(); ++i)
   {
@@ -250,7 +255,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   try
   {
-    if(!counts_fit_the_bytes(bytes))
+    if(!fit_for_cgal_reader(bytes))
       return 0;
   }
   catch(const std::exception&)
