@@ -54,6 +54,7 @@ Segmentation_settings segmentation_settings(const NamedParameters& np, const cha
   s.variant = choose_parameter(get_parameter(np, internal_np::segmentation_variant), s.variant);
   s.concavity_threshold =
       choose_parameter(get_parameter(np, internal_np::concavity_threshold), s.concavity_threshold);
+  s.crease_fraction = choose_parameter(get_parameter(np, internal_np::crease_fraction), s.crease_fraction);
   s.check(function_name);
   return s;
 }
@@ -94,9 +95,10 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
 
   The four stages repeat on the remainder until the segment budget or the iteration depth is used
   up or no feature is left. Each connected component of what remains is then a segment. With the
-  default variant `Segmentation_variant::MINIMA_RULE`, adjacent segments whose shared boundary is not
-  concave enough are then merged, weakest boundary first (the minima rule: parts meet at concave
-  creases); with a target count, twice the target is grown and the weakest boundaries merged down to it.
+  default variant `Segmentation_variant::MINIMA_RULE`, adjacent segments whose shared boundary does not
+  run along concave creases (less than `crease_fraction` of its length on crease edges) are then
+  merged, weakest boundary first (the minima rule: parts meet at concave creases); with a target
+  count, twice the target is grown and the weakest boundaries merged down to it.
   Finally, segments smaller than \f$PR_{min}/2\f$ of the mesh area, and then the smallest ones while
   there are more than the budget, are merged into the neighbour with which they share the longest boundary.
 
@@ -160,11 +162,16 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
       \cgalParamDefault{`Segmentation_variant::MINIMA_RULE`}
     \cgalParamNEnd
     \cgalParamNBegin{concavity_threshold}
-      \cgalParamDescription{with `MINIMA_RULE` and no target count: two adjacent segments stay apart if the length-weighted
-                            mean concavity \f$(1-\cos\theta)/2\f$ of their shared edges (0 on convex edges) is at least this
-                            many times the mean over all edges of the mesh}
+      \cgalParamDescription{with `MINIMA_RULE`: an edge is on a crease if its concavity \f$(1-\cos\theta)/2\f$ (0 on convex
+                            edges) is at least this many times the length-weighted mean over all edges of the mesh}
       \cgalParamType{`double`, non-negative}
       \cgalParamDefault{3}
+    \cgalParamNEnd
+    \cgalParamNBegin{crease_fraction}
+      \cgalParamDescription{with `MINIMA_RULE` and no target count: two adjacent segments stay apart if at least this
+                            fraction of their shared boundary's length lies on crease edges}
+      \cgalParamType{`double` in [0, 1]}
+      \cgalParamDefault{0.4}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_iteration_depth}
       \cgalParamDescription{maximum number of grow-and-cut iterations}

@@ -118,7 +118,7 @@ BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
     for(std::size_t f = 0; f < arrays.number_of_faces; ++f) (first(f) ? a : b).push_back(msi::Index(f));
     table.add(a);
     table.add(b);
-    table.merge_weak_boundaries(3.0, 16, 1);
+    table.merge_weak_boundaries(0.4, 16, 1, 3.0);
     return table.number_alive();
   };
   const Shape sphere = ms::make_icosphere(4);

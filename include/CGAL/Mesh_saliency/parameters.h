@@ -23,8 +23,9 @@ enum class Segmentation_variant
   /// the remainder is the last segment.
   PAPER,
   /// The paper's pipeline, then, following the minima rule, adjacent segments whose shared
-  /// boundary is not concave enough (`concavity_threshold`) are merged, weakest first; with a
-  /// target count, twice as many parts are grown and the weakest boundaries merged down to the target.
+  /// boundary does not run along concave creases (`concavity_threshold`, `crease_fraction`) are
+  /// merged, weakest first; with a target count, twice as many parts are grown and the weakest
+  /// boundaries merged down to the target.
   MINIMA_RULE
 };
 
@@ -47,6 +48,7 @@ enum fuzzy_region_depth_t { fuzzy_region_depth };
 enum maximum_iteration_depth_t { maximum_iteration_depth };
 enum segmentation_variant_t { segmentation_variant };
 enum concavity_threshold_t { concavity_threshold };
+enum crease_fraction_t { crease_fraction };
 } // namespace internal_np
 /// \endcond
 
@@ -109,8 +111,10 @@ CGAL_MESH_SALIENCY_NAMED_PARAMETER(maximum_iteration_depth)
 
 /// The variant of the segmentation pipeline, a `CGAL::Mesh_saliency::Segmentation_variant`.
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(segmentation_variant)
-/// `Segmentation_variant::MINIMA_RULE`: the weakest boundary concavity kept between two segments, in [0, 1].
+/// `Segmentation_variant::MINIMA_RULE`: how many times more concave than the mesh's mean an edge of a crease is.
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(concavity_threshold)
+/// `Segmentation_variant::MINIMA_RULE`: the fraction of a boundary on creases below which two segments merge, in [0, 1].
+CGAL_MESH_SALIENCY_NAMED_PARAMETER(crease_fraction)
 
 #undef CGAL_MESH_SALIENCY_NAMED_PARAMETER
 

@@ -40,7 +40,8 @@ struct Segmentation_settings
   unsigned fuzzy_region_depth = 16;
   std::size_t maximum_iteration_depth = 64;
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
-  double concavity_threshold = 3.0; // MINIMA_RULE: weakest boundary kept, in units of the mesh's mean edge concavity
+  double concavity_threshold = 3.0; // MINIMA_RULE: a crease edge is this many times more concave than the mesh's mean
+  double crease_fraction = 0.4;      // MINIMA_RULE: boundaries with less of their length on creases merge
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -62,6 +63,8 @@ struct Segmentation_settings
       fail("maximum_iteration_depth must be at least 1");
     if(!(concavity_threshold >= 0) || !std::isfinite(concavity_threshold))
       fail("concavity_threshold must be finite and non-negative");
+    if(!(crease_fraction >= 0 && crease_fraction <= 1))
+      fail("crease_fraction must lie in [0, 1]");
     saliency.check(function_name);
   }
 };
@@ -166,47 +169,58 @@ public:
     }
   }
 
-  // Minima rule: two segments whose shared boundary is not concave are not two parts.
-  // The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds inwards, 0
-  // where it is convex; that of a boundary, its length-weighted mean over the shared edges,
-  // relative to the mean over all edges of the mesh (so that it does not depend on the
-  // sampling density). Merges, weakest first, adjacent segments whose relative boundary
-  // concavity is below `threshold` or while there are more than `maximum_count` segments,
-  // never below `minimum_count`.
-  void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count)
+  // Minima rule: two segments whose shared boundary does not run along a concave crease are
+  // not two parts. The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds
+  // inwards, 0 where it is convex; a crease edge is one at least `crease_factor` times more
+  // concave than the length-weighted mean over all edges of the mesh (relative, so that it does
+  // not depend on the sampling density). A boundary's score is the fraction of its length on
+  // crease edges: a mean would let a few very concave edges (where the boundary crosses the
+  // foot of a third part) keep a flat boundary. Merges, weakest first, adjacent segments whose
+  // score is below `threshold` or while there are more than `maximum_count` segments, never
+  // below `minimum_count`.
+  void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
+                             double crease_factor)
   {
     struct Boundary { double length = 0, concavity = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
+    auto for_each_edge = [&](auto&& visit) {
+      for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
+        for(int side = 0; side < 3; ++side)
+        {
+          const Index g = mesh_.face_neighbors[f][side];
+          if(g == no_index || g < f)
+            continue;
+          const auto& fv = mesh_.face_vertices[f];
+          const double length = distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
+          const Index third = opposite_vertex(g, fv[side], fv[(side + 1) % 3]);
+          const bool concave = dot(mesh_.face_normals[f], mesh_.points[third] - mesh_.points[fv[side]]) > 0;
+          const double concavity = concave ? 0.5 * (1.0 - dot(mesh_.face_normals[f], mesh_.face_normals[g])) : 0.0;
+          visit(Index(f), g, length, concavity);
+        }
+    };
     Boundary all_edges;
-    for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
-      for(int side = 0; side < 3; ++side)
-      {
-        const Index g = mesh_.face_neighbors[f][side];
-        if(g == no_index || g < f)
-          continue;
-        const auto& fv = mesh_.face_vertices[f];
-        const double length = distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
-        const Index third = opposite_vertex(g, fv[side], fv[(side + 1) % 3]);
-        const bool concave = dot(mesh_.face_normals[f], mesh_.points[third] - mesh_.points[fv[side]]) > 0;
-        const double concavity = concave ? length * 0.5 * (1.0 - dot(mesh_.face_normals[f], mesh_.face_normals[g])) : 0.0;
-        all_edges.length += length;
-        all_edges.concavity += concavity;
-        if(segment_of_[f] == segment_of_[g] || segment_of_[f] == no_index || segment_of_[g] == no_index)
-          continue;
-        Boundary& b = boundaries[std::minmax(segment_of_[f], segment_of_[g])];
-        b.length += length;
-        b.concavity += concavity;
-      }
+    for_each_edge([&](Index, Index, double length, double concavity) {
+      all_edges.length += length;
+      all_edges.concavity += length * concavity;
+    });
     const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
+    // a boundary's score: the fraction of its length on crease edges, whose concavity is at
+    // least `crease_factor` times the mesh's mean
+    for_each_edge([&](Index f, Index g, double length, double concavity) {
+      if(segment_of_[f] == segment_of_[g] || segment_of_[f] == no_index || segment_of_[g] == no_index)
+        return;
+      Boundary& b = boundaries[std::minmax(segment_of_[f], segment_of_[g])];
+      b.length += length;
+      if(concavity > crease_factor * mean_concavity)
+        b.concavity += length;
+    });
     while(!boundaries.empty())
     {
       auto weakest = boundaries.begin();
       double weakest_score = std::numeric_limits<double>::infinity();
       for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
       {
-        const double score = (it->second.length > 0 && mean_concavity > 0)
-                                 ? it->second.concavity / it->second.length / mean_concavity
-                                 : 0.0;
+        const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
         if(score < weakest_score) { weakest_score = score; weakest = it; }
       }
       const std::size_t alive = number_alive();
@@ -371,8 +385,9 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
   // smallest segments while there are more than the budget.
   if(merge_by_concavity)
     segments.merge_weak_boundaries(settings.number_of_segments > 0 ? std::numeric_limits<double>::infinity()
-                                                                   : settings.concavity_threshold,
-                                   budget, settings.number_of_segments > 0 ? settings.number_of_segments : 1);
+                                                                   : settings.crease_fraction,
+                                   budget, settings.number_of_segments > 0 ? settings.number_of_segments : 1,
+                                   settings.concavity_threshold);
   segments.merge_small(0.5 * settings.minimum_part_size * mesh.total_area, budget);
   return segments.compact();
 }
