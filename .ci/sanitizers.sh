@@ -19,8 +19,13 @@ export DEBIAN_FRONTEND=noninteractive
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
-echo "+ cmake -S . -B $build -DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo"
-cmake -S . -B "$build" -DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# RelWithDebInfo with -O1 -g1 instead of -O2 -g: what the sanitizers recommend, line tables are
+# all their reports need, and the CGAL-heavy files then compile in about half the time
+# (each takes minutes with ASan at -O2 -g).
+flags="-O1 -g1 -DNDEBUG"
+echo "+ cmake -S . -B $build -DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=\"$flags\""
+cmake -S . -B "$build" -DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
 echo "+ cmake --build $build -j2"
 cmake --build "$build" -j2
 echo "+ ctest --test-dir $build --output-on-failure"
@@ -32,6 +37,8 @@ if [ "$fuzz_seconds" -gt 0 ]; then
     echo "+ apt-get install -y --no-install-recommends clang-14 libclang-rt-14-dev"
     apt-get install -y --no-install-recommends clang-14 libclang-rt-14-dev
   fi
-  MESH_SALIENCY_FUZZ_DIR="$build/fuzz" test/fuzz/run_fuzzer.sh "$fuzz_seconds"
+  # A fixed seed: the same minute of fuzzing on every CI run, so that a failure is reproducible
+  # rather than luck; longer runs (test/fuzz/run_fuzzer.sh) draw their own.
+  MESH_SALIENCY_FUZZ_DIR="$build/fuzz" test/fuzz/run_fuzzer.sh "$fuzz_seconds" -seed=1
 fi
 echo "sanitizers: $(( $(date +%s) - start )) s in all"

@@ -75,6 +75,10 @@ void require(bool ok, const std::string& what)
 // and those that reach a known bug of the scanner.
 bool fit_for_cgal_reader(const std::string& bytes)
 {
+  // CGAL 5.5 parses binary OFF headers with a signed multiplication that overflows on garbage
+  // counts (CGAL/IO/OFF/File_header_OFF_impl.h:404): binary OFF is not fuzzed.
+  if(bytes.find("BINARY") != std::string::npos)
+    return false;
   std::istringstream is(bytes);
   CGAL::File_scanner_OFF scanner(is, false);
   if(is.fail())
@@ -82,9 +86,10 @@ bool fit_for_cgal_reader(const std::string& bytes)
   const std::size_t limit = bytes.size();
   if(scanner.size_of_vertices() > limit || scanner.size_of_facets() > limit)
     return false;
-  // CGAL 5.5's scanner reads texture coordinates past the end of a malformed STOFF vertex
-  // line (File_scanner_OFF::scan_texture(), entries[first_texture_index]): not this package.
-  if(scanner.has_textures())
+  // CGAL 5.5's scanner reads past the end of a malformed vertex line of COFF or STOFF
+  // (File_scanner_OFF::scan_color(), scan_texture(): entries[first_color_index] and so on), a
+  // heap overflow in CGAL, not in this package: only plain OFF (and 4OFF, nOFF) is fuzzed.
+  if(scanner.has_textures() || scanner.has_colors() || scanner.has_normals())
     return false;
   for(std::size_t i = 0; i < scanner.size_of_vertices(); ++i)
   {
