@@ -163,7 +163,7 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
     \cgalParamNEnd
     \cgalParamNBegin{concavity_threshold}
       \cgalParamDescription{with `MINIMA_RULE`: an edge is on a crease if its concavity \f$(1-\cos\theta)/2\f$ (0 on convex
-                            edges) is at least this many times the length-weighted mean over all edges of the mesh}
+                            edges) is more than this many times the length-weighted mean over all edges of the mesh}
       \cgalParamType{`double`, non-negative}
       \cgalParamDefault{3}
     \cgalParamNEnd

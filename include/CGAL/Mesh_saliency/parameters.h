@@ -111,7 +111,7 @@ CGAL_MESH_SALIENCY_NAMED_PARAMETER(maximum_iteration_depth)
 
 /// The variant of the segmentation pipeline, a `CGAL::Mesh_saliency::Segmentation_variant`.
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(segmentation_variant)
-/// `Segmentation_variant::MINIMA_RULE`: how many times more concave than the mesh's mean an edge of a crease is.
+/// `Segmentation_variant::MINIMA_RULE`: an edge of a crease is more than this many times as concave as the mesh's mean.
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(concavity_threshold)
 /// `Segmentation_variant::MINIMA_RULE`: the fraction of a boundary on creases below which two segments merge, in [0, 1].
 CGAL_MESH_SALIENCY_NAMED_PARAMETER(crease_fraction)
