@@ -172,7 +172,7 @@ public:
   // Minima rule: two segments whose shared boundary does not run along a concave crease are
   // not two parts. The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds
   // inwards, 0 where it is convex; a crease edge is more than `crease_factor` times as
-  // concave than the length-weighted mean over all edges of the mesh (relative, so that it does
+  // concave as the length-weighted mean over all edges of the mesh (relative, so that it does
   // not depend on the sampling density). A boundary's score is the fraction of its length on
   // crease edges: a mean would let a few very concave edges (where the boundary crosses the
   // foot of a third part) keep a flat boundary. Merges, weakest first, adjacent segments whose
