@@ -21,7 +21,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -116,7 +115,6 @@ public:
   {
     return std::count_if(faces_.begin(), faces_.end(), [](const auto& f) { return !f.empty(); });
   }
-  double area(std::size_t s) const { return area_[s]; }
 
   // The neighbour sharing the longest boundary with segment s, or no_index.
   Index best_neighbour(std::size_t s) const
