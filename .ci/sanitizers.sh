@@ -23,8 +23,11 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # all their reports need, and the CGAL-heavy files then compile in about half the time
 # (each takes minutes with ASan at -O2 -g).
 flags="-O1 -g1 -DNDEBUG"
-echo "+ cmake -S . -B $build -DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=\"$flags\""
-cmake -S . -B "$build" -DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# The test programs only: each CGAL-heavy file takes minutes under ASan, and the examples and
+# the benchmark programs (SDF) run unsanitized in the README's test command already.
+options="-DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DMESH_SALIENCY_BUILD_EXAMPLES=OFF -DMESH_SALIENCY_BUILD_BENCHMARK=OFF"
+echo "+ cmake -S . -B $build $options -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=\"$flags\""
+cmake -S . -B "$build" $options -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
 echo "+ cmake --build $build -j2"
 cmake --build "$build" -j2
