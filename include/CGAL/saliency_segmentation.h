@@ -43,7 +43,7 @@ Segmentation_settings segmentation_settings(const NamedParameters& np, const cha
   auto fail = [&](const char* what) { throw std::invalid_argument(std::string(function_name) + ": " + what); };
   if(maximum_segments < 1) fail("maximum_number_of_segments must be at least 1");
   if(target < 0) fail("number_of_segments must be 0 (automatic) or positive");
-  if(depth < 1 || depth > 64) fail("fuzzy_region_depth must lie in [1, 64]");
+  if(depth < 0 || depth > 1024) fail("fuzzy_region_depth must be 0 (automatic) or lie in [1, 1024]");
   if(iterations < 1) fail("maximum_iteration_depth must be at least 1");
   s.maximum_number_of_segments = std::size_t(maximum_segments);
   s.number_of_segments = std::size_t(target);
@@ -151,9 +151,12 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
       \cgalParamDefault{0.5}
     \cgalParamNEnd
     \cgalParamNBegin{fuzzy_region_depth}
-      \cgalParamDescription{number of face rings on each side of a part boundary that the minimum cut may move it}
-      \cgalParamType{integer in [1, 64]}
-      \cgalParamDefault{16}
+      \cgalParamDescription{number of face rings on each side of a part boundary that the minimum cut may move it;
+                            0 sizes it to the mesh: the rings spanning 0.2 times the square root of the surface
+                            area, in mean edge lengths (13 on a mesh of 10,000 even triangles), so that the result does
+                            not depend on the sampling density}
+      \cgalParamType{integer in [0, 1024]}
+      \cgalParamDefault{0}
     \cgalParamNEnd
     \cgalParamNBegin{segmentation_variant}
       \cgalParamDescription{`Segmentation_variant::PAPER` for the paper's pipeline alone, `Segmentation_variant::MINIMA_RULE`

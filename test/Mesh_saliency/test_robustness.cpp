@@ -766,8 +766,9 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(invalid_parameter_values, Mesh, Mesh_types)
   for(long long k : {0ll, -4ll})
     check_invalid_argument([&] { segmentation(msp::maximum_number_of_segments(k)); }, "maximum_number_of_segments must be at least 1");
   check_invalid_argument([&] { segmentation(msp::number_of_segments(-1)); }, "number_of_segments must be 0");
-  for(int d : {0, -1, 65, 1000})
-    check_invalid_argument([&] { segmentation(msp::fuzzy_region_depth(d)); }, "fuzzy_region_depth must lie in [1, 64]");
+  for(int d : {-1, 1025, 100000})
+    check_invalid_argument([&] { segmentation(msp::fuzzy_region_depth(d)); },
+                           "fuzzy_region_depth must be 0 (automatic) or lie in [1, 1024]");
   for(int d : {0, -3})
     check_invalid_argument([&] { segmentation(msp::maximum_iteration_depth(d)); }, "maximum_iteration_depth must be at least 1");
   BOOST_TEST(ids.empty()); // nothing written by any refused call

@@ -55,9 +55,9 @@ void check_valid_segmentation(const Mesh& mesh, const std::vector<std::size_t>& 
 const std::vector<ms::Limb> four_limbs = {{{1, 1, 1}, 0.3, 1.2}, {{1, -1, -1}, 0.3, 1.0},
                                           {{-1, 1, -1}, 0.3, 1.1}, {{-1, -1, 1}, 0.3, 0.9}};
 
-void check_limbs_are_segmented(ms::Segmentation_variant variant)
+void check_limbs_are_segmented(ms::Segmentation_variant variant, unsigned subdivisions = 5)
 {
-  const Shape shape = ms::make_limbed_sphere(5, four_limbs);
+  const Shape shape = ms::make_limbed_sphere(subdivisions, four_limbs);
   const auto mesh = to_mesh<Surface_mesh>(shape);
   std::size_t count = 0;
   const auto ids = segment(mesh, count, msp::segmentation_variant(variant));
@@ -75,6 +75,32 @@ void check_limbs_are_segmented(ms::Segmentation_variant variant)
 BOOST_AUTO_TEST_CASE(body_with_limbs_gives_one_segment_per_limb_and_the_body)
 {
   check_limbs_are_segmented(ms::Segmentation_variant::MINIMA_RULE);
+}
+
+// The automatic fuzzy region is sized to the shape, not counted in face rings: 4 times
+// coarser and 4 times finer samplings of the same shape (5,120 and 81,920 faces) give the
+// same parts.
+BOOST_AUTO_TEST_CASE(the_result_does_not_depend_on_the_sampling_density)
+{
+  check_limbs_are_segmented(ms::Segmentation_variant::MINIMA_RULE, 4);
+  check_limbs_are_segmented(ms::Segmentation_variant::MINIMA_RULE, 6);
+}
+
+BOOST_AUTO_TEST_CASE(automatic_fuzzy_region_depth_follows_the_sampling)
+{
+  const msi::Mesh_arrays coarse = msi::make_mesh_arrays(to_mesh<Surface_mesh>(ms::make_icosphere(4)),
+                                                        CGAL::parameters::default_values(), "test");
+  const msi::Mesh_arrays fine = msi::make_mesh_arrays(to_mesh<Surface_mesh>(ms::make_icosphere(6)),
+                                                      CGAL::parameters::default_values(), "test");
+  const unsigned coarse_depth = msi::automatic_fuzzy_region_depth(coarse, 0.2);
+  const unsigned fine_depth = msi::automatic_fuzzy_region_depth(fine, 0.2);
+  // 16 times the faces, edges a quarter as long: 4 times the rings, to rounding
+  BOOST_TEST(coarse_depth >= 2u);
+  BOOST_TEST(std::abs(double(fine_depth) - 4.0 * coarse_depth) <= 4.0);
+  // 0.2 sqrt(4 pi) / (mean edge of an icosphere of 5,120 faces, about 0.075): about 9 rings
+  BOOST_TEST(coarse_depth >= 8u);
+  BOOST_TEST(coarse_depth <= 11u);
+  BOOST_TEST(msi::automatic_fuzzy_region_depth(msi::Mesh_arrays{}, 0.2) == 2u);
 }
 
 BOOST_AUTO_TEST_CASE(the_paper_variant_finds_every_limb)
@@ -213,7 +239,8 @@ BOOST_AUTO_TEST_CASE(invalid_parameters_are_reported)
   BOOST_CHECK_THROW(segment(mesh, count, msp::maximum_number_of_segments(0)), std::invalid_argument);
   BOOST_CHECK_THROW(segment(mesh, count, msp::number_of_segments(-3)), std::invalid_argument);
   BOOST_CHECK_THROW(segment(mesh, count, msp::effective_area_weight(2.0)), std::invalid_argument);
-  BOOST_CHECK_THROW(segment(mesh, count, msp::fuzzy_region_depth(0)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::fuzzy_region_depth(-1)), std::invalid_argument);
+  BOOST_CHECK_THROW(segment(mesh, count, msp::fuzzy_region_depth(1025)), std::invalid_argument);
   BOOST_CHECK_THROW(segment(mesh, count, msp::maximum_iteration_depth(0)), std::invalid_argument);
   BOOST_CHECK_THROW(segment(mesh, count, msp::number_of_rings(0)), std::invalid_argument);
 }

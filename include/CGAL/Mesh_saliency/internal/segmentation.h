@@ -36,7 +36,9 @@ struct Segmentation_settings
   std::size_t maximum_number_of_segments = 16;
   std::size_t number_of_segments = 0;    // target; 0: automatic
   double effective_area_weight = 0.5;    // delta
-  unsigned fuzzy_region_depth = 16;
+  unsigned fuzzy_region_depth = 0;       // face rings; 0: automatic, fuzzy_region_width of the mesh's size
+  double fuzzy_region_width = 0.2;       // automatic depth: this times sqrt(surface area), in mean edge lengths
+  double sliver_fraction = 0.005;        // segments below this fraction of the surface area join a neighbour
   std::size_t maximum_iteration_depth = 64;
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
   double concavity_threshold = 3.0; // MINIMA_RULE: a crease edge is this many times more concave than the mesh's mean
@@ -56,8 +58,10 @@ struct Segmentation_settings
       fail("maximum_number_of_segments must be at least 1");
     if(!(effective_area_weight >= 0 && effective_area_weight <= 1))
       fail("effective_area_weight must lie in [0, 1]");
-    if(fuzzy_region_depth < 1)
-      fail("fuzzy_region_depth must be at least 1");
+    if(!(fuzzy_region_width > 0) || !std::isfinite(fuzzy_region_width))
+      fail("fuzzy_region_width must be finite and positive");
+    if(!(sliver_fraction >= 0 && sliver_fraction < 1))
+      fail("sliver_fraction must lie in [0, 1)");
     if(maximum_iteration_depth < 1)
       fail("maximum_iteration_depth must be at least 1");
     if(!(concavity_threshold >= 0) || !std::isfinite(concavity_threshold))
@@ -267,6 +271,22 @@ private:
   std::vector<double> area_;
 };
 
+// Face rings spanning `width` times the square root of the surface area, in mean edge
+// lengths, at least 2: the same room for the minimum cut on a coarse and on a fine sampling
+// of a shape: 0.13 sqrt(faces) rings on a mesh of near-equilateral triangles (13 at 10,000 faces).
+inline unsigned automatic_fuzzy_region_depth(const Mesh_arrays& mesh, double width)
+{
+  if(mesh.number_of_faces == 0)
+    return 2;
+  double length_sum = 0;
+  for(const auto& fv : mesh.face_vertices)
+    for(int side = 0; side < 3; ++side)
+      length_sum += distance(mesh.points[fv[side]], mesh.points[fv[(side + 1) % 3]]);
+  const double mean_edge = length_sum / (3.0 * double(mesh.number_of_faces));
+  const double rings = mean_edge > 0 ? width * std::sqrt(mesh.total_area) / mean_edge : 0.0;
+  return unsigned(std::clamp(rings, 2.0, 1e6));
+}
+
 // The saliency-optimised segmentation (paper §5): salient features, fast opposite feature
 // selection, saliency-optimised region growing and minimum-cut boundary smoothing,
 // iterated on the unsegmented remainder until the segment budget, the iteration depth or
@@ -318,13 +338,17 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
   const std::size_t budget = (settings.number_of_segments > 0 ? settings.number_of_segments
                                                               : settings.maximum_number_of_segments);
   // MINIMA_RULE grows more parts than it keeps, and then merges those that no concave
-  // boundary separates: with a target count, twice the target.
+  // boundary separates: with a target count, as many as without (at least twice the
+  // target), so that the target only decides where the merging stops.
   const bool merge_by_concavity = settings.variant == Segmentation_variant::MINIMA_RULE;
   const std::size_t growth_budget =
-      merge_by_concavity && settings.number_of_segments > 0 ? (std::max)(2 * budget, budget + 4) : budget;
+      merge_by_concavity && settings.number_of_segments > 0
+          ? (std::max)(settings.maximum_number_of_segments, 2 * budget) : budget;
   std::vector<char> used(mesh.number_of_vertices, 0);
   const Growth_settings growth{settings.minimum_part_size};
-  const Graph_cut_settings cut{settings.fuzzy_region_depth};
+  const Graph_cut_settings cut{settings.fuzzy_region_depth > 0
+                                   ? settings.fuzzy_region_depth
+                                   : automatic_fuzzy_region_depth(mesh, settings.fuzzy_region_width)};
   for(std::size_t iteration = 0;
       iteration < settings.maximum_iteration_depth && segments.size() + 1 < growth_budget; ++iteration)
   {
@@ -379,14 +403,17 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
   Phase_clock clock(time.finishing);
   for(auto& component : face_components(graph, mesh, available))
     segments.add(std::move(component));
-  // Slivers left by the cuts (below half of PR_min) join their neighbour; so do the
-  // smallest segments while there are more than the budget.
+  // Slivers left by the cuts join their neighbour first, so that they neither count against
+  // a target number of segments nor weigh in the scores of the boundaries.
+  const double sliver_area = settings.sliver_fraction * mesh.total_area;
+  segments.merge_small(sliver_area, (std::numeric_limits<std::size_t>::max)());
   if(merge_by_concavity)
     segments.merge_weak_boundaries(settings.number_of_segments > 0 ? std::numeric_limits<double>::infinity()
                                                                    : settings.crease_fraction,
                                    budget, settings.number_of_segments > 0 ? settings.number_of_segments : 1,
                                    settings.concavity_threshold);
-  segments.merge_small(0.5 * settings.minimum_part_size * mesh.total_area, budget);
+  // Without the merging, the smallest segments join a neighbour while there are more than the budget.
+  segments.merge_small(sliver_area, budget);
   return segments.compact();
 }
 
