@@ -95,12 +95,15 @@ BOOST_AUTO_TEST_CASE(automatic_fuzzy_region_depth_follows_the_sampling)
   const unsigned coarse_depth = msi::automatic_fuzzy_region_depth(coarse, 0.2);
   const unsigned fine_depth = msi::automatic_fuzzy_region_depth(fine, 0.2);
   // 16 times the faces, edges a quarter as long: 4 times the rings, to rounding
-  BOOST_TEST(coarse_depth >= 2u);
   BOOST_TEST(std::abs(double(fine_depth) - 4.0 * coarse_depth) <= 4.0);
   // 0.2 sqrt(4 pi) / (mean edge of an icosphere of 5,120 faces, about 0.075): about 9 rings
   BOOST_TEST(coarse_depth >= 8u);
   BOOST_TEST(coarse_depth <= 11u);
-  BOOST_TEST(msi::automatic_fuzzy_region_depth(msi::Mesh_arrays{}, 0.2) == 2u);
+  // never fewer than 8 rings
+  const msi::Mesh_arrays coarsest = msi::make_mesh_arrays(to_mesh<Surface_mesh>(ms::make_icosphere(1)),
+                                                          CGAL::parameters::default_values(), "test");
+  BOOST_TEST(msi::automatic_fuzzy_region_depth(coarsest, 0.2) == 8u);
+  BOOST_TEST(msi::automatic_fuzzy_region_depth(msi::Mesh_arrays{}, 0.2) == 8u);
 }
 
 BOOST_AUTO_TEST_CASE(the_paper_variant_finds_every_limb)

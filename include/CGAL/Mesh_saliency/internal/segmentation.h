@@ -272,19 +272,21 @@ private:
 };
 
 // Face rings spanning `width` times the square root of the surface area, in mean edge
-// lengths, at least 2: the same room for the minimum cut on a coarse and on a fine sampling
-// of a shape: 0.13 sqrt(faces) rings on a mesh of near-equilateral triangles (13 at 10,000 faces).
+// lengths: the same room for the minimum cut on a coarse and on a fine sampling of a shape,
+// 0.13 sqrt(faces) rings on a mesh of near-equilateral triangles (13 at 10,000 faces). At
+// least 8, so that the cut can still straighten a jagged boundary on a coarse mesh (below
+// about 4,000 faces).
 inline unsigned automatic_fuzzy_region_depth(const Mesh_arrays& mesh, double width)
 {
   if(mesh.number_of_faces == 0)
-    return 2;
+    return 8;
   double length_sum = 0;
   for(const auto& fv : mesh.face_vertices)
     for(int side = 0; side < 3; ++side)
       length_sum += distance(mesh.points[fv[side]], mesh.points[fv[(side + 1) % 3]]);
   const double mean_edge = length_sum / (3.0 * double(mesh.number_of_faces));
   const double rings = mean_edge > 0 ? width * std::sqrt(mesh.total_area) / mean_edge : 0.0;
-  return unsigned(std::clamp(rings, 2.0, 1e6));
+  return unsigned(std::clamp(rings, 8.0, 1e6));
 }
 
 // The saliency-optimised segmentation (paper §5): salient features, fast opposite feature
