@@ -62,3 +62,10 @@ add_test(NAME vertex_saliency_speed_smoke COMMAND vertex_saliency_speed --max-le
 
 # How the saliency defaults were measured (needs a benchmark data folder; not run by CTest).
 mesh_saliency_program(saliency_tuning saliency_tuning.cpp)
+
+# Scaling of the whole pipeline, time and memory per face (see benchmark/README.md); CI runs
+# it once on small meshes.
+mesh_saliency_program(pipeline_scaling pipeline_scaling.cpp)
+add_test(NAME pipeline_scaling_smoke COMMAND pipeline_scaling --levels 3-4)
+set_tests_properties(pipeline_scaling_smoke PROPERTIES
+  PASS_REGULAR_EXPRESSION "scaling exponents, surface_mesh .*\n  total +-?[0-9]+\\.[0-9][0-9] +-?[0-9]+\\.[0-9][0-9]\n.*peak memory, surface_mesh: .*scaling exponents, polyhedron .*\n  total +-?[0-9]+\\.[0-9][0-9] +-?[0-9]+\\.[0-9][0-9]\n.*peak memory, polyhedron: at most [0-9]+ B/face")

@@ -69,25 +69,26 @@ inline void parse_saliency_overrides(const std::string& text)
   apply_saliency_overrides(check); // reject unknown names and invalid values before any work
 }
 
-// The package's segmentation with its defaults, its phases timed apart: "saliency" (the
-// mesh copy and the vertex saliency), then the four segmentation phases.
-template <class Mesh>
-std::size_t segment_with_saliency(const Mesh& mesh, std::vector<std::size_t>& segment_ids,
-                                  std::size_t target_segments, Phase_timings& timings)
+// The settings of the saliency method: the package's defaults with `target_segments`
+// (0 = automatic) and the `--set` overrides.
+inline CGAL::Mesh_saliency::internal::Segmentation_settings saliency_method_settings(std::size_t target_segments)
 {
-  namespace ms = CGAL::Mesh_saliency;
   namespace msi = CGAL::Mesh_saliency::internal;
-  const char* name = "psb_benchmark saliency";
-  const auto np = ms::parameters::number_of_segments(target_segments);
-  msi::Segmentation_settings settings = msi::segmentation_settings(np, name);
+  msi::Segmentation_settings settings = msi::segmentation_settings(
+      CGAL::Mesh_saliency::parameters::number_of_segments(target_segments), "psb_benchmark saliency");
   apply_saliency_overrides(settings);
-  msi::Mesh_arrays arrays;
-  std::vector<double> saliency;
-  timings.measure("saliency", [&] {
-    arrays = msi::make_mesh_arrays(mesh, np, name);
-    msi::Vertex_factors factors;
-    saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors);
-  });
+  return settings;
+}
+
+// The segmentation phases of the saliency method, on the mesh copy and its vertex saliency:
+// adds "features", "region_growing", "boundary_smoothing" and "finishing" to `timings`
+// (segment_mesh's set-up outside these four is not timed) and writes the ids by face index.
+inline std::size_t segment_saliency_values(const CGAL::Mesh_saliency::internal::Mesh_arrays& arrays,
+                                           const std::vector<double>& saliency,
+                                           const CGAL::Mesh_saliency::internal::Segmentation_settings& settings,
+                                           std::vector<std::size_t>& segment_ids, Phase_timings& timings)
+{
+  namespace msi = CGAL::Mesh_saliency::internal;
   msi::Segmentation_timings phases;
   std::vector<msi::Index> segment_of;
   const std::size_t count = msi::segment_mesh(arrays, saliency, settings, segment_of, &phases);
@@ -95,10 +96,28 @@ std::size_t segment_with_saliency(const Mesh& mesh, std::vector<std::size_t>& se
   timings.add("region_growing", phases.region_growing.wall, phases.region_growing.cpu);
   timings.add("boundary_smoothing", phases.boundary_smoothing.wall, phases.boundary_smoothing.cpu);
   timings.add("finishing", phases.finishing.wall, phases.finishing.cpu);
-  // Mesh_arrays index faces by the face index map, which for a Surface_mesh read from an
-  // OFF file is the file's face order, the order of .seg files.
   segment_ids.assign(segment_of.begin(), segment_of.end());
   return count;
+}
+
+// The package's segmentation with its defaults, its phases timed apart: "saliency" (the
+// mesh copy and the vertex saliency), then the four segmentation phases.
+template <class Mesh>
+std::size_t segment_with_saliency(const Mesh& mesh, std::vector<std::size_t>& segment_ids,
+                                  std::size_t target_segments, Phase_timings& timings)
+{
+  namespace msi = CGAL::Mesh_saliency::internal;
+  const msi::Segmentation_settings settings = saliency_method_settings(target_segments);
+  msi::Mesh_arrays arrays;
+  std::vector<double> saliency;
+  timings.measure("saliency", [&] {
+    arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "psb_benchmark saliency");
+    msi::Vertex_factors factors;
+    saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors);
+  });
+  // Mesh_arrays index faces by the face index map, which for a Surface_mesh read from an
+  // OFF file is the file's face order, the order of .seg files.
+  return segment_saliency_values(arrays, saliency, settings, segment_ids, timings);
 }
 
 } // namespace psb
