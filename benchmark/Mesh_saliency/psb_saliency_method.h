@@ -37,6 +37,8 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "maximum_number_of_segments") s.maximum_number_of_segments = std::size_t(value);
     else if(name == "effective_area_weight") s.effective_area_weight = value;
     else if(name == "fuzzy_region_depth") s.fuzzy_region_depth = unsigned(value);
+    else if(name == "fuzzy_region_width") s.fuzzy_region_width = value;
+    else if(name == "sliver_fraction") s.sliver_fraction = value;
     else if(name == "maximum_iteration_depth") s.maximum_iteration_depth = std::size_t(value);
     else if(name == "concavity_threshold") s.concavity_threshold = value;
     else if(name == "crease_fraction") s.crease_fraction = value;

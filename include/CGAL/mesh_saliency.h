@@ -143,11 +143,11 @@ std::pair<double, double> vertex_saliency_values(const TriangleMesh& tm, VertexS
 #endif
   const char* name = "CGAL::Mesh_saliency::vertex_saliency_values";
   const internal::Saliency_settings settings = internal::saliency_settings(np, name);
-  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  constexpr bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
 
   internal::Vertex_factors factors;
-  const std::vector<double> values = internal::compute_vertex_saliency(
-      mesh, settings, factors, std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
+  const std::vector<double> values = internal::compute_vertex_saliency(mesh, settings, factors, parallel);
 
   const auto vim = get_initialized_vertex_index_map(tm, np);
   for(auto v : vertices(tm))

@@ -6,6 +6,7 @@
 
 #include <CGAL/mesh_saliency.h>
 #include <CGAL/Mesh_saliency/internal/vertex_saliency.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -239,5 +240,57 @@ BOOST_AUTO_TEST_CASE(parallel_values_equal_sequential_ones)
   {
     BOOST_REQUIRE_EQUAL(get(sequential, v), get(parallel, v));
     BOOST_REQUIRE_EQUAL(get(sequential, v), get(fallback, v));
+  }
+}
+
+// The mesh copy splits its loops over TBB's threads: every array must be the one of the
+// sequential copy, on both mesh types (Polyhedron_3 through its dynamic index maps).
+template <class Mesh>
+void check_parallel_copy_equals_sequential_one()
+{
+  const auto mesh = to_mesh<Mesh>(ms::make_default_shape());
+  const auto np = CGAL::parameters::default_values();
+  const msi::Mesh_arrays sequential = msi::make_mesh_arrays(mesh, np, "test", false);
+  const msi::Mesh_arrays parallel = msi::make_mesh_arrays(mesh, np, "test", true);
+  BOOST_REQUIRE_GT(sequential.number_of_vertices, msi::minimum_parallel_size);
+  BOOST_TEST(parallel.number_of_vertices == sequential.number_of_vertices);
+  BOOST_TEST(parallel.number_of_faces == sequential.number_of_faces);
+  BOOST_TEST(parallel.total_area == sequential.total_area);
+  BOOST_TEST((parallel.points == sequential.points));
+  BOOST_TEST((parallel.face_vertices == sequential.face_vertices));
+  BOOST_TEST((parallel.face_neighbors == sequential.face_neighbors));
+  BOOST_TEST((parallel.face_normals == sequential.face_normals));
+  BOOST_TEST((parallel.face_areas == sequential.face_areas));
+  BOOST_TEST((parallel.vertex_normals == sequential.vertex_normals));
+  BOOST_TEST((parallel.vertex_neighbors.offsets == sequential.vertex_neighbors.offsets));
+  BOOST_TEST((parallel.vertex_neighbors.items == sequential.vertex_neighbors.items));
+  BOOST_TEST((parallel.vertex_faces.offsets == sequential.vertex_faces.offsets));
+  BOOST_TEST((parallel.vertex_faces.items == sequential.vertex_faces.items));
+}
+
+BOOST_AUTO_TEST_CASE(parallel_mesh_copy_equals_sequential_one)
+{
+  check_parallel_copy_equals_sequential_one<Surface_mesh>();
+  check_parallel_copy_equals_sequential_one<Polyhedron>();
+}
+
+BOOST_AUTO_TEST_CASE(parallel_mesh_copy_reports_bad_input_like_the_sequential_one)
+{
+  // a quad among 10,000 triangles is found by the parallel face loop
+  Surface_mesh mesh = to_mesh<Surface_mesh>(ms::make_default_shape());
+  const auto h = halfedge(*faces(mesh).begin(), mesh);
+  CGAL::Euler::join_face(h, mesh);
+  mesh.collect_garbage();
+  for(bool parallel : {false, true})
+  {
+    try
+    {
+      msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test", parallel);
+      BOOST_ERROR("no exception for a quad");
+    }
+    catch(const std::invalid_argument& e)
+    {
+      BOOST_TEST(std::string(e.what()).find("not a triangle") != std::string::npos);
+    }
   }
 }

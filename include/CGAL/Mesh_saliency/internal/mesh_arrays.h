@@ -11,9 +11,13 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Mesh_saliency/internal/parallel_blocks.h>
+
+#include <boost/range/value_type.hpp>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -85,14 +89,17 @@ void check_triangle_mesh(const TriangleMesh& tm, const char* function_name)
                                   "(triangulate it first, e.g. with CGAL::Polygon_mesh_processing::triangulate_faces())");
 }
 
-// Throws unless `index` maps the elements of `range` one-to-one onto [0, n): the arrays below
-// are indexed with it and every entry must be a real element. A CGAL::Surface_mesh with removed
-// elements (before collect_garbage()) counts them in num_faces() and num_vertices(), so its
-// ranges have fewer elements than that; a user map that is not initialised has any values.
+// The elements of `range` by index: throws unless `index` maps them one-to-one onto [0, n),
+// since the arrays below are indexed with it and every entry must be a real element. A
+// CGAL::Surface_mesh with removed elements (before collect_garbage()) counts them in
+// num_faces() and num_vertices(), so its ranges have fewer elements than that; a user map
+// that is not initialised has any values.
 template <class Range, class IndexMap>
-void check_index_map(const Range& range, const IndexMap& index, std::size_t n, const char* what,
+std::vector<typename boost::range_value<Range>::type>
+descriptors_by_index(const Range& range, const IndexMap& index, std::size_t n, const char* what,
                      const char* function_name)
 {
+  std::vector<typename boost::range_value<Range>::type> at(n);
   std::vector<char> seen(n, 0);
   std::size_t count = 0;
   bool ok = true;
@@ -103,21 +110,28 @@ void check_index_map(const Range& range, const IndexMap& index, std::size_t n, c
     if(i >= n || seen[i])
       ok = false;
     else
+    {
       seen[i] = 1;
+      at[i] = x;
+    }
   }
   if(!ok || count != n)
     throw std::invalid_argument(std::string(function_name) + ": the " + what + " index map does not number the " +
                                 std::to_string(count) + " " + what + "s 0 to " + std::to_string(n) + " - 1 "
                                 "(a CGAL::Surface_mesh with removed elements needs collect_garbage() first)");
+  return at;
 }
 
+// The copy of `tm` that the algorithms work on, indexed by the vertex and face index maps of
+// `np`. With `parallel`, its loops run on TBB's threads; every element is computed on its own,
+// and sums run in the same order either way, so the copy is the same.
 template <class TriangleMesh, class NamedParameters>
-Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, const char* function_name)
+Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, const char* function_name,
+                             bool parallel = false)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-
-  check_triangle_mesh(tm, function_name);
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
 
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
@@ -126,26 +140,33 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
                                    get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = get_initialized_vertex_index_map(tm, np);
   const auto fim = get_initialized_face_index_map(tm, np);
+  const halfedge_descriptor null_halfedge = boost::graph_traits<TriangleMesh>::null_halfedge();
 
   Mesh_arrays m;
   m.number_of_vertices = num_vertices(tm);
   m.number_of_faces = num_faces(tm);
   if(num_halfedges(tm) >= no_index)
     throw std::invalid_argument(std::string(function_name) + ": the mesh has too many elements (at most 2^32 - 1 halfedges)");
-  check_index_map(vertices(tm), vim, m.number_of_vertices, "vertex", function_name);
-  check_index_map(faces(tm), fim, m.number_of_faces, "face", function_name);
+  // descriptors by index, so that the loops below can be split into blocks of indices
+  const auto vertex_at = descriptors_by_index(vertices(tm), vim, m.number_of_vertices, "vertex", function_name);
+  const auto face_at = descriptors_by_index(faces(tm), fim, m.number_of_faces, "face", function_name);
+
   m.points.resize(m.number_of_vertices);
-  m.vertex_normals.assign(m.number_of_vertices, Vec3{0, 0, 0});
+  for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t i = first; i < last; ++i)
+    {
+      const auto& p = get(vpm, vertex_at[i]);
+      m.points[i] = Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    }
+  });
   double magnitude = 0; // largest absolute coordinate of a vertex with faces
-  for(auto v : vertices(tm))
+  for(std::size_t i = 0; i < m.number_of_vertices; ++i)
   {
-    const auto& p = get(vpm, v);
-    const Vec3 q{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const Vec3& q = m.points[i];
     if(!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
-      throw std::invalid_argument(std::string(function_name) + ": vertex " + std::to_string(get(vim, v)) +
+      throw std::invalid_argument(std::string(function_name) + ": vertex " + std::to_string(i) +
                                   " has a coordinate that is not a finite number");
-    m.points[get(vim, v)] = q;
-    if(halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
+    if(halfedge(vertex_at[i], tm) != null_halfedge)
       magnitude = (std::max)({magnitude, std::fabs(q[0]), std::fabs(q[1]), std::fabs(q[2])});
   }
   // Every result is scale-invariant, but cross products (areas, normals) overflow beyond about
@@ -166,63 +187,68 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   m.face_areas.resize(m.number_of_faces);
   const auto cross_product = gt.construct_cross_product_vector_3_object();
   const auto vector = gt.construct_vector_3_object();
-  for(auto f : faces(tm))
-  {
-    const std::size_t fi = get(fim, f);
-    int j = 0;
-    for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+  std::atomic<bool> has_other_polygons{false};
+  for_each_block(m.number_of_faces, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t fi = first; fi < last; ++fi)
     {
-      m.face_vertices[fi][j] = Index(get(vim, source(h, tm)));
-      const auto g = face(opposite(h, tm), tm);
-      m.face_neighbors[fi][j] = (g == boost::graph_traits<TriangleMesh>::null_face()) ? no_index : Index(get(fim, g));
-      ++j;
+      const auto f = face_at[fi];
+      if(!CGAL::is_triangle(halfedge(f, tm), tm))
+      {
+        has_other_polygons = true;
+        continue;
+      }
+      int j = 0;
+      for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+      {
+        m.face_vertices[fi][j] = Index(get(vim, source(h, tm)));
+        const auto g = face(opposite(h, tm), tm);
+        m.face_neighbors[fi][j] = (g == boost::graph_traits<TriangleMesh>::null_face()) ? no_index : Index(get(fim, g));
+        ++j;
+      }
+      // One cross product gives both the normal and the area of a triangle: cheaper than
+      // PMP::compute_face_normal() plus PMP::face_area(), which this loop would call for
+      // every face of meshes with millions of them.
+      const auto h = halfedge(f, tm);
+      Vec3 nd;
+      if(rescale)
+      {
+        const auto& fv = m.face_vertices[fi];
+        nd = cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]);
+      }
+      else
+      {
+        const auto& p = get(vpm, source(h, tm));
+        const auto n = cross_product(vector(p, get(vpm, target(h, tm))), vector(p, get(vpm, target(next(h, tm), tm))));
+        nd = Vec3{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
+      }
+      const double length = std::sqrt(dot(nd, nd));
+      m.face_areas[fi] = 0.5 * length;
+      m.face_normals[fi] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
     }
-    // One cross product gives both the normal and the area of a triangle: cheaper than
-    // PMP::compute_face_normal() plus PMP::face_area(), which this loop would call for
-    // every face of meshes with millions of them.
-    const auto h = halfedge(f, tm);
-    Vec3 nd;
-    if(rescale)
-    {
-      const auto& fv = m.face_vertices[fi];
-      nd = cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]);
-    }
-    else
-    {
-      const auto& p = get(vpm, source(h, tm));
-      const auto n = cross_product(vector(p, get(vpm, target(h, tm))), vector(p, get(vpm, target(next(h, tm), tm))));
-      nd = Vec3{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
-    }
-    const double length = std::sqrt(dot(nd, nd));
-    m.face_areas[fi] = 0.5 * length;
-    m.face_normals[fi] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
-    m.total_area += m.face_areas[fi];
-  }
+  });
+  if(has_other_polygons)
+    check_triangle_mesh(tm, function_name); // throws
+  for(double area : m.face_areas)
+    m.total_area += area;
 
-  // Area-weighted vertex normals, from the face normals above: degenerate faces add nothing.
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
-    for(Index v : m.face_vertices[f])
-      m.vertex_normals[v] = m.vertex_normals[v] + m.face_areas[f] * m.face_normals[f];
-  for(Vec3& n : m.vertex_normals)
-  {
-    const double len = std::sqrt(dot(n, n));
-    n = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
-  }
-
+  // Rows of vertex neighbours and incident faces: counted, summed up, then filled, each vertex
+  // on its own.
   m.vertex_neighbors.offsets.assign(m.number_of_vertices + 1, 0);
   m.vertex_faces.offsets.assign(m.number_of_vertices + 1, 0);
-  for(auto v : vertices(tm))
-  {
-    const std::size_t vi = get(vim, v);
-    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
-      continue;
-    for(auto h : halfedges_around_target(halfedge(v, tm), tm))
+  for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t vi = first; vi < last; ++vi)
     {
-      ++m.vertex_neighbors.offsets[vi + 1];
-      if(!is_border(h, tm))
-        ++m.vertex_faces.offsets[vi + 1];
+      const halfedge_descriptor start = halfedge(vertex_at[vi], tm);
+      if(start == null_halfedge)
+        continue;
+      for(auto h : halfedges_around_target(start, tm))
+      {
+        ++m.vertex_neighbors.offsets[vi + 1];
+        if(!is_border(h, tm))
+          ++m.vertex_faces.offsets[vi + 1];
+      }
     }
-  }
+  });
   for(std::size_t i = 0; i < m.number_of_vertices; ++i)
   {
     m.vertex_neighbors.offsets[i + 1] += m.vertex_neighbors.offsets[i];
@@ -230,19 +256,36 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   }
   m.vertex_neighbors.items.resize(m.vertex_neighbors.offsets.back());
   m.vertex_faces.items.resize(m.vertex_faces.offsets.back());
-  for(auto v : vertices(tm))
-  {
-    const std::size_t vi = get(vim, v);
-    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
-      continue;
-    Index nn = m.vertex_neighbors.offsets[vi], nf = m.vertex_faces.offsets[vi];
-    for(auto h : halfedges_around_target(halfedge(v, tm), tm))
+  for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t vi = first; vi < last; ++vi)
     {
-      m.vertex_neighbors.items[nn++] = Index(get(vim, source(h, tm)));
-      if(!is_border(h, tm))
-        m.vertex_faces.items[nf++] = Index(get(fim, face(h, tm)));
+      const halfedge_descriptor start = halfedge(vertex_at[vi], tm);
+      if(start == null_halfedge)
+        continue;
+      Index nn = m.vertex_neighbors.offsets[vi], nf = m.vertex_faces.offsets[vi];
+      for(auto h : halfedges_around_target(start, tm))
+      {
+        m.vertex_neighbors.items[nn++] = Index(get(vim, source(h, tm)));
+        if(!is_border(h, tm))
+          m.vertex_faces.items[nf++] = Index(get(fim, face(h, tm)));
+      }
     }
-  }
+  });
+
+  // Area-weighted vertex normals, from the face normals above: degenerate faces add nothing.
+  // Sequential: the faces of a vertex are summed in increasing index order.
+  m.vertex_normals.assign(m.number_of_vertices, Vec3{0, 0, 0});
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+    for(Index v : m.face_vertices[f])
+      m.vertex_normals[v] = m.vertex_normals[v] + m.face_areas[f] * m.face_normals[f];
+  for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+    {
+      Vec3& n = m.vertex_normals[v];
+      const double len = std::sqrt(dot(n, n));
+      n = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
+    }
+  });
   return m;
 }
 

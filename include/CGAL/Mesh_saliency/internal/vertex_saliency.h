@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_saliency/internal/protrusion_degree.h>
 #include <CGAL/Mesh_saliency/internal/part_saliency.h>
 #include <CGAL/Mesh_saliency/internal/rings.h>
+#include <CGAL/Mesh_saliency/internal/parallel_blocks.h>
 #include <CGAL/Mesh_saliency/parameters.h>
 
 #include <CGAL/use.h>
@@ -124,7 +125,8 @@ inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_setti
 // with a floor on the range: plain min-max would stretch the sampling noise of a shape
 // without features (a sphere) over [0, 1]; with the floor, variations smaller than it stay
 // small. A factor that is constant over the mesh normalises to 0 everywhere.
-inline void normalize_min_max(std::vector<double>& values, const std::vector<char>& has_ring, double range_floor)
+inline void normalize_min_max(std::vector<double>& values, const std::vector<char>& has_ring, double range_floor,
+                              bool parallel = false)
 {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for(std::size_t i = 0; i < values.size(); ++i)
@@ -134,8 +136,10 @@ inline void normalize_min_max(std::vector<double>& values, const std::vector<cha
       hi = (std::max)(hi, values[i]);
     }
   const double range = (std::max)(hi - lo, range_floor);
-  for(std::size_t i = 0; i < values.size(); ++i)
-    values[i] = (has_ring[i] && range > 0) ? (values[i] - lo) / range : 0.0;
+  for_each_block(values.size(), parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t i = first; i < last; ++i)
+      values[i] = (has_ring[i] && range > 0) ? (values[i] - lo) / range : 0.0;
+  });
 }
 
 // The raw factors of every vertex, with TBB if `parallel` (and TBB is linked): every vertex
@@ -188,16 +192,18 @@ inline std::vector<double> compute_vertex_saliency(const Mesh_arrays& mesh, cons
     }
   if(with_ring > 0)
     mean_relative_size /= double(with_ring);
-  normalize_min_max(factors.protrusion, factors.has_ring, 0.5);
-  normalize_min_max(factors.boundary_strength, factors.has_ring, 0.1);
-  normalize_min_max(factors.relative_size, factors.has_ring, mean_relative_size);
+  normalize_min_max(factors.protrusion, factors.has_ring, 0.5, parallel);
+  normalize_min_max(factors.boundary_strength, factors.has_ring, 0.1, parallel);
+  normalize_min_max(factors.relative_size, factors.has_ring, mean_relative_size, parallel);
 
   const Part_weights w = settings.part_weights();
   std::vector<double> saliency(n);
-  for(std::size_t v = 0; v < n; ++v)
-    saliency[v] = std::clamp(w.protrusion * factors.protrusion[v] + w.boundary * factors.boundary_strength[v] +
-                                 w.part_size * factors.relative_size[v],
-                             0.0, 1.0);
+  for_each_block(n, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      saliency[v] = std::clamp(w.protrusion * factors.protrusion[v] + w.boundary * factors.boundary_strength[v] +
+                                   w.part_size * factors.relative_size[v],
+                               0.0, 1.0);
+  });
   return saliency;
 }
 

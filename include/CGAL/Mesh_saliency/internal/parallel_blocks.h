@@ -1,0 +1,50 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_PARALLEL_BLOCKS_H
+#define CGAL_MESH_SALIENCY_INTERNAL_PARALLEL_BLOCKS_H
+
+#include <CGAL/use.h>
+
+#include <cstddef>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/blocked_range.h>
+#  include <tbb/parallel_for.h>
+#endif
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+// Below this many elements a loop stays sequential: starting the threads would cost more.
+constexpr std::size_t minimum_parallel_size = 4096;
+
+// Calls body(first, last) on blocks covering [0, n): from TBB's threads if `parallel` (and
+// TBB is linked and n is large enough), else once on the whole range. The body must only
+// write to the elements of its block, so that the result does not depend on the blocks.
+template <class Body>
+void for_each_block(std::size_t n, bool parallel, const Body& body)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel && n >= minimum_parallel_size)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    return;
+  }
+#else
+  CGAL_USE(parallel);
+#endif
+  if(n > 0)
+    body(std::size_t(0), n);
+}
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_PARALLEL_BLOCKS_H
