@@ -98,9 +98,10 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   default variant `Segmentation_variant::MINIMA_RULE`, adjacent segments whose shared boundary does not
   run along concave creases (less than `crease_fraction` of its length on crease edges) are then
   merged, weakest boundary first (the minima rule: parts meet at concave creases); with a target
-  count, twice the target is grown and the weakest boundaries merged down to it.
-  Finally, segments smaller than \f$PR_{min}/2\f$ of the mesh area, and then the smallest ones while
-  there are more than the budget, are merged into the neighbour with which they share the longest boundary.
+  count, as many parts are grown as without one (at least twice the target) and the weakest boundaries
+  merged down to it. Segments smaller than 0.5% of the mesh area (slivers of the cuts) are merged
+  first, and the smallest ones last while there are more than the budget, each into the neighbour with
+  which it shares the longest boundary.
 
   The defaults were chosen by measurement on the Princeton benchmark's development split (95 models),
   see `benchmark/README.md`; they are not tuned to any model or category.

@@ -100,3 +100,21 @@ BOOST_AUTO_TEST_CASE(stamped_set_is_cleared_in_constant_time)
   BOOST_TEST(!set.contains(3));
   BOOST_TEST(set.insert(3));
 }
+
+BOOST_AUTO_TEST_CASE(stamped_map_keeps_values_until_cleared)
+{
+  msi::Stamped_map<msi::Index> map(6);
+  BOOST_TEST(!map.contains(4));
+  BOOST_TEST(map.insert(4, 17u));
+  BOOST_TEST(map.insert(0, 2u));
+  BOOST_TEST(!map.insert(4, 9u)); // already there: the value is replaced
+  BOOST_TEST(map.contains(4));
+  BOOST_TEST(map.at(4) == 9u);
+  BOOST_TEST(map.at(0) == 2u);
+  BOOST_TEST(!map.contains(5));
+  map.clear();
+  BOOST_TEST(!map.contains(4));
+  BOOST_TEST(!map.contains(0));
+  BOOST_TEST(map.insert(4, 1u));
+  BOOST_TEST(map.at(4) == 1u);
+}

@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -124,7 +123,6 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
 
   // fuzzy faces and terminals, by breadth-first depth from the boundary on each side
   enum Role : char { NONE = 0, FUZZY, SOURCE, SINK };
-  std::unordered_map<Index, Index> node_of; // fuzzy face -> node in the flow graph
   std::vector<Index> fuzzy;
   std::vector<std::pair<Index, Role>> roles;
   auto collect = [&](const std::vector<Index>& start, bool inside) {
@@ -152,9 +150,14 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
   if(!collect(inner_boundary, true) || outer_boundary.empty() || !collect(outer_boundary, false))
     return part;
 
-  std::unordered_map<Index, Role> role_of(roles.begin(), roles.end());
+  Stamped_map<char>& role_of = workspace.role;
+  Stamped_map<Index>& node_of = workspace.node; // fuzzy face -> node in the flow graph
+  role_of.clear();
+  node_of.clear();
   for(const auto& [f, role] : roles)
-    if(role == FUZZY && node_of.emplace(f, Index(fuzzy.size())).second)
+    role_of.insert(f, role);
+  for(const auto& [f, role] : roles)
+    if(role == FUZZY && node_of.insert(f, Index(fuzzy.size())))
       fuzzy.push_back(f);
 
   const std::size_t source_node = fuzzy.size(), sink_node = fuzzy.size() + 1;
@@ -166,11 +169,11 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
     {
       const Index g = mesh.face_neighbors[f][side];
       if(g == no_index) continue;
-      const auto it = role_of.find(g);
-      if(it == role_of.end()) continue;
-      if(it->second == FUZZY && g < f) continue; // each fuzzy-fuzzy edge once
-      const std::size_t v = it->second == FUZZY ? node_of[g] : (it->second == SOURCE ? source_node : sink_node);
-      arcs.push_back({node_of[f], v, edge_geometry(mesh, f, side)});
+      if(!role_of.contains(g)) continue;
+      const char role = role_of.at(g);
+      if(role == FUZZY && g < f) continue; // each fuzzy-fuzzy edge once
+      const std::size_t v = role == FUZZY ? node_of.at(g) : (role == SOURCE ? source_node : sink_node);
+      arcs.push_back({node_of.at(f), v, edge_geometry(mesh, f, side)});
       distance_sum += (arcs.back().e.concave ? 1.0 : settings.convex_eta) * arcs.back().e.one_minus_cos;
     }
   const double mean_distance = arcs.empty() ? 0.0 : distance_sum / double(arcs.size());
@@ -192,7 +195,7 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
                                                                     source_node, sink_node);
   // new part: the faces beyond the fuzzy region inside, plus the fuzzy faces on the source side
   for(Index f : fuzzy)
-    in_part[f] = in_source_side[node_of[f]];
+    in_part[f] = in_source_side[node_of.at(f)];
   // keep the largest connected piece that holds source terminals; the rest goes back outside
   std::vector<Index> kept, piece;
   workspace.mark.clear();

@@ -81,11 +81,14 @@ private:
 struct Face_workspace
 {
   explicit Face_workspace(std::size_t number_of_faces)
-    : colors(number_of_faces), depth(number_of_faces, 0), mark(number_of_faces)
+    : colors(number_of_faces), depth(number_of_faces, 0), mark(number_of_faces), role(number_of_faces),
+      node(number_of_faces)
   {}
   Resettable_color_map colors;
   std::vector<Index> depth;
   Stamped_set mark;
+  Stamped_map<char> role;  // boundary smoothing: what a face of the fuzzy region is
+  Stamped_map<Index> node; // boundary smoothing: a fuzzy face's node in the flow graph
 };
 
 // Breadth-first visit (Boost.Graph's breadth_first_visit) of the dual graph from

@@ -47,6 +47,31 @@ private:
   std::uint32_t epoch_ = 1;
 };
 
+// A map from [0, n) to values, emptied in O(1) like Stamped_set: for per-face data of a
+// region much smaller than the mesh, without a hash table.
+template <class T>
+class Stamped_map
+{
+public:
+  explicit Stamped_map(std::size_t n = 0) : keys_(n), values_(n) {}
+
+  void clear() { keys_.clear(); }
+  bool contains(std::size_t i) const { return keys_.contains(i); }
+  // The value of i, which must be in the map.
+  const T& at(std::size_t i) const { return values_[i]; }
+  // Sets the value of i; returns true if i was not in the map.
+  bool insert(std::size_t i, const T& value)
+  {
+    const bool inserted = keys_.insert(i);
+    values_[i] = value;
+    return inserted;
+  }
+
+private:
+  Stamped_set keys_;
+  std::vector<T> values_;
+};
+
 // The k-ring neighbourhood of a vertex, with the semantics of a breadth-first search
 // on the vertex graph stopped at depth k:
 // crown C_i = the vertices at edge-hop distance exactly i (C_0 = {v}),
