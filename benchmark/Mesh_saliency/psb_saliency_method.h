@@ -39,6 +39,7 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "fuzzy_region_depth") s.fuzzy_region_depth = unsigned(value);
     else if(name == "fuzzy_region_width") s.fuzzy_region_width = value;
     else if(name == "sliver_fraction") s.sliver_fraction = value;
+    else if(name == "maximum_band_depth") s.maximum_band_depth = unsigned(value);
     else if(name == "maximum_iteration_depth") s.maximum_iteration_depth = std::size_t(value);
     else if(name == "concavity_threshold") s.concavity_threshold = value;
     else if(name == "crease_fraction") s.crease_fraction = value;

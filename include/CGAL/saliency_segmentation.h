@@ -155,7 +155,9 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
       \cgalParamDescription{number of face rings on each side of a part boundary that the minimum cut may move it;
                             0 sizes it to the mesh: the rings spanning 0.2 times the square root of the surface
                             area, in mean edge lengths (13 on a mesh of 10,000 even triangles), at least 8, so that the result does
-                            not depend on the sampling density}
+                            not depend on the sampling density. A depth beyond 64 rings is cut in passes, each on a
+                            band of 64 rings on either side of the previous cut, until the boundary stays put or the
+                            passes cover the depth}
       \cgalParamType{integer in [0, 1024]}
       \cgalParamDefault{0}
     \cgalParamNEnd

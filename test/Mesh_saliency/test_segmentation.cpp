@@ -86,6 +86,31 @@ BOOST_AUTO_TEST_CASE(the_result_does_not_depend_on_the_sampling_density)
   check_limbs_are_segmented(ms::Segmentation_variant::MINIMA_RULE, 6);
 }
 
+// A fuzzy region deeper than maximum_band_depth is cut in passes of bands centred on the
+// previous cut: with bands of 4 rings on a mesh whose region is about 18 rings deep, the limbs
+// are still cut at their creases.
+BOOST_AUTO_TEST_CASE(a_deep_fuzzy_region_is_cut_in_passes)
+{
+  const Shape shape = ms::make_limbed_sphere(5, four_limbs);
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+  msi::Segmentation_settings settings;
+  msi::Vertex_factors factors;
+  const std::vector<double> saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors);
+  BOOST_REQUIRE_GT(msi::automatic_fuzzy_region_depth(arrays, settings.fuzzy_region_width), 12u);
+  settings.maximum_band_depth = 4;
+  std::vector<msi::Index> segment_of;
+  const std::size_t count = msi::segment_mesh(arrays, saliency, settings, segment_of);
+  BOOST_TEST(count == 5u);
+  const std::vector<std::size_t> ids(segment_of.begin(), segment_of.end());
+  check_valid_segmentation(mesh, ids, count);
+  const auto cd = ms::cut_discrepancy(mesh, ids, shape.part_of_triangle);
+  BOOST_REQUIRE(cd.has_value());
+  BOOST_TEST(*cd < 0.02);
+  settings.maximum_band_depth = 0;
+  BOOST_CHECK_THROW(settings.check("test"), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(automatic_fuzzy_region_depth_follows_the_sampling)
 {
   const msi::Mesh_arrays coarse = msi::make_mesh_arrays(to_mesh<Surface_mesh>(ms::make_icosphere(4)),

@@ -39,6 +39,7 @@ struct Segmentation_settings
   unsigned fuzzy_region_depth = 0;       // face rings; 0: automatic, fuzzy_region_width of the mesh's size
   double fuzzy_region_width = 0.2;       // automatic depth: this times sqrt(surface area), in mean edge lengths
   double sliver_fraction = 0.005;        // segments below this fraction of the surface area join a neighbour
+  unsigned maximum_band_depth = 64;      // deeper fuzzy regions are cut in several passes
   std::size_t maximum_iteration_depth = 64;
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
   double concavity_threshold = 3.0; // MINIMA_RULE: a crease edge is this many times more concave than the mesh's mean
@@ -62,6 +63,8 @@ struct Segmentation_settings
       fail("fuzzy_region_width must be finite and positive");
     if(!(sliver_fraction >= 0 && sliver_fraction < 1))
       fail("sliver_fraction must lie in [0, 1)");
+    if(maximum_band_depth < 1)
+      fail("maximum_band_depth must be at least 1");
     if(maximum_iteration_depth < 1)
       fail("maximum_iteration_depth must be at least 1");
     if(!(concavity_threshold >= 0) || !std::isfinite(concavity_threshold))
@@ -348,9 +351,15 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
           ? (std::max)(settings.maximum_number_of_segments, 2 * budget) : budget;
   std::vector<char> used(mesh.number_of_vertices, 0);
   const Growth_settings growth{settings.minimum_part_size};
-  const Graph_cut_settings cut{settings.fuzzy_region_depth > 0
-                                   ? settings.fuzzy_region_depth
-                                   : automatic_fuzzy_region_depth(mesh, settings.fuzzy_region_width)};
+  // A band deeper than `maximum_band_depth` rings is not cut at once (the max flow grows
+  // faster than the band): the cut runs on bands of that depth, each centred on the previous
+  // cut, as many times as it takes to cover the full depth, or until the boundary stays put.
+  const unsigned full_depth = settings.fuzzy_region_depth > 0
+                                  ? settings.fuzzy_region_depth
+                                  : automatic_fuzzy_region_depth(mesh, settings.fuzzy_region_width);
+  const unsigned band_depth = (std::min)(full_depth, settings.maximum_band_depth);
+  const unsigned band_passes = (full_depth + band_depth - 1) / band_depth;
+  const Graph_cut_settings cut{band_depth};
   for(std::size_t iteration = 0;
       iteration < settings.maximum_iteration_depth && segments.size() + 1 < growth_budget; ++iteration)
   {
@@ -389,6 +398,14 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
       Phase_clock clock(time.boundary_smoothing);
       for(Index f : grown) in_part[f] = 1;
       smoothed = smooth_part_boundary(mesh, graph, workspace, grown, in_part, available, cut);
+      for(unsigned pass = 1; pass < band_passes && !smoothed.empty(); ++pass)
+      {
+        std::vector<Index> moved = smooth_part_boundary(mesh, graph, workspace, smoothed, in_part, available, cut);
+        const bool stayed = moved.size() == smoothed.size();
+        smoothed.swap(moved);
+        if(stayed)
+          break;
+      }
       for(Index f : smoothed) in_part[f] = 0;
     }
     if(smoothed.empty() || smoothed.size() >= remaining_faces)
