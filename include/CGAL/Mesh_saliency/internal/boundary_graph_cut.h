@@ -155,10 +155,11 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
   role_of.clear();
   node_of.clear();
   for(const auto& [f, role] : roles)
+  {
     role_of.insert(f, role);
-  for(const auto& [f, role] : roles)
     if(role == FUZZY && node_of.insert(f, Index(fuzzy.size())))
       fuzzy.push_back(f);
+  }
 
   const std::size_t source_node = fuzzy.size(), sink_node = fuzzy.size() + 1;
   struct Arc { std::size_t u, v; Edge_geometry e; };

@@ -192,23 +192,23 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
     for(std::size_t fi = first; fi < last; ++fi)
     {
       const auto f = face_at[fi];
-      if(!CGAL::is_triangle(halfedge(f, tm), tm))
+      const auto h = halfedge(f, tm);
+      if(!CGAL::is_triangle(h, tm))
       {
         has_other_polygons = true;
         continue;
       }
       int j = 0;
-      for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+      for(auto e : halfedges_around_face(h, tm))
       {
-        m.face_vertices[fi][j] = Index(get(vim, source(h, tm)));
-        const auto g = face(opposite(h, tm), tm);
+        m.face_vertices[fi][j] = Index(get(vim, source(e, tm)));
+        const auto g = face(opposite(e, tm), tm);
         m.face_neighbors[fi][j] = (g == boost::graph_traits<TriangleMesh>::null_face()) ? no_index : Index(get(fim, g));
         ++j;
       }
       // One cross product gives both the normal and the area of a triangle: cheaper than
       // PMP::compute_face_normal() plus PMP::face_area(), which this loop would call for
       // every face of meshes with millions of them.
-      const auto h = halfedge(f, tm);
       Vec3 nd;
       if(rescale)
       {

@@ -14,13 +14,6 @@
 #include <CGAL/Mesh_saliency/internal/parallel_blocks.h>
 #include <CGAL/Mesh_saliency/parameters.h>
 
-#include <CGAL/use.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#  include <tbb/parallel_for.h>
-#  include <tbb/task_arena.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -153,24 +146,12 @@ inline void compute_all_vertex_factors(const Mesh_arrays& mesh, const Saliency_s
   factors.relative_size.resize(n);
   factors.has_ring.resize(n);
   const double orientation = outward_orientation(mesh);
-#ifdef CGAL_LINKED_WITH_TBB
-  if(parallel && n > 4096)
-  {
-    // Blocks of vertices, each with its own ring scratch space: K_ring allocates O(n), so
-    // blocks are few (two per thread) rather than one per vertex.
-    const std::size_t blocks = 2 * std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
-    const std::size_t block_size = (n + blocks - 1) / blocks;
-    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
-      const std::size_t first = b * block_size, last = (std::min)(n, first + block_size);
-      if(first < last)
-        compute_vertex_factors(mesh, settings, orientation, first, last, factors);
-    });
-    return;
-  }
-#else
-  CGAL_USE(parallel);
-#endif
-  compute_vertex_factors(mesh, settings, orientation, 0, n, factors);
+  // Each call sets up ring scratch space of the mesh's size (K_ring), so blocks are few: two
+  // per thread rather than TBB's fine partition.
+  for_each_block(
+      n, parallel,
+      [&](std::size_t first, std::size_t last) { compute_vertex_factors(mesh, settings, orientation, first, last, factors); },
+      2);
 }
 
 // Computes the normalised factors and the saliency of every vertex, indexed as in `mesh`.
