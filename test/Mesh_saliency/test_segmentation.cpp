@@ -181,6 +181,25 @@ BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
   BOOST_TEST(merged_count(limbed, [&](std::size_t f) { return limbed.part_of_triangle[f] == 1; }) == 2u);
 }
 
+BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
+{
+  // a body with a wide limb and a thin one, both behind concave creases: asked for two
+  // segments, the merging joins the thin limb to the body and keeps the wide one
+  const Shape shape = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.5, 0.8}, {{1, 0, 0}, 0.25, 0.8}});
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+  std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+  msi::Segment_table table(arrays, segment_of);
+  std::vector<std::vector<msi::Index>> parts(3);
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f) parts[shape.part_of_triangle[f]].push_back(msi::Index(f));
+  for(const auto& part : parts) BOOST_TEST_REQUIRE(!part.empty());
+  for(auto& part : parts) table.add(part);
+  table.merge_weak_boundaries(0.4, 2, 2, 3.0);
+  BOOST_TEST(table.number_alive() == 2u);
+  BOOST_TEST(segment_of[parts[1].front()] != segment_of[parts[0].front()]);
+  BOOST_TEST(segment_of[parts[2].front()] == segment_of[parts[0].front()]);
+}
+
 BOOST_AUTO_TEST_CASE(target_number_of_segments_is_honoured)
 {
   const auto mesh = to_mesh<Surface_mesh>(ms::make_limbed_sphere(4, four_limbs));

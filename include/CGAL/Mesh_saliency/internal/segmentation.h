@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -180,9 +181,13 @@ public:
   // concave as the length-weighted mean over all edges of the mesh (relative, so that it does
   // not depend on the sampling density). A boundary's score is the fraction of its length on
   // crease edges: a mean would let a few very concave edges (where the boundary crosses the
-  // foot of a third part) keep a flat boundary. Merges, weakest first, adjacent segments whose
-  // score is below `threshold` or while there are more than `maximum_count` segments, never
-  // below `minimum_count`.
+  // foot of a third part) keep a flat boundary. Merges adjacent segments whose score is below
+  // `threshold`, and any while there are more than `maximum_count` segments, never below
+  // `minimum_count`. The weakest goes first: the boundary of least score times the square
+  // root of the smaller side's relative area (Hoffman and Singh's salience grows with the
+  // boundary's strength and the part's size), the smaller side first on a tie. So a big part
+  // behind a fair crease outlives a small piece behind a slightly better one: a target count
+  // is reached by merging small pieces rather than whole parts.
   void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
                              double crease_factor)
   {
@@ -219,17 +224,24 @@ public:
       if(concavity > crease_factor * mean_concavity)
         b.concavity += length;
     });
+    const double total_area = std::accumulate(area_.begin(), area_.end(), 0.0);
     while(!boundaries.empty())
     {
-      auto weakest = boundaries.begin();
-      double weakest_score = std::numeric_limits<double>::infinity();
+      const std::size_t alive = number_alive();
+      if(alive <= minimum_count)
+        return;
+      auto weakest = boundaries.end();
+      std::pair<double, double> weakest_key{std::numeric_limits<double>::infinity(), 0.0};
       for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
       {
         const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
-        if(score < weakest_score) { weakest_score = score; weakest = it; }
+        if(score >= threshold && alive <= maximum_count)
+          continue;
+        const double smaller = (std::min)(area_[it->first.first], area_[it->first.second]) / total_area;
+        const std::pair<double, double> key{score * std::sqrt(smaller), smaller};
+        if(key < weakest_key) { weakest_key = key; weakest = it; }
       }
-      const std::size_t alive = number_alive();
-      if(alive <= minimum_count || (weakest_score >= threshold && alive <= maximum_count))
+      if(weakest == boundaries.end())
         return;
       // the smaller segment joins the larger, which keeps the larger's id
       Index kept = weakest->first.first, gone = weakest->first.second;
@@ -408,7 +420,11 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
       }
       for(Index f : smoothed) in_part[f] = 0;
     }
-    if(smoothed.empty() || smoothed.size() >= remaining_faces)
+    // A part that would leave less than PR_min of the surface is the body, not a part.
+    double part_area = 0;
+    for(Index f : smoothed) part_area += mesh.face_areas[f];
+    if(smoothed.empty() || smoothed.size() >= remaining_faces ||
+       remaining_area - part_area < settings.minimum_part_size * mesh.total_area)
       continue;
     for(Index f : smoothed)
     {
