@@ -14,6 +14,7 @@
 #include <CGAL/Mesh_saliency/internal/region_growing.h>
 #include <CGAL/Mesh_saliency/internal/salient_features.h>
 #include <CGAL/Mesh_saliency/internal/vertex_saliency.h>
+#include <CGAL/number_type_config.h>
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +46,7 @@ struct Segmentation_settings
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
   double concavity_threshold = 3.0; // MINIMA_RULE: a crease edge is this many times more concave than the mesh's mean
   double crease_fraction = 0.4;      // MINIMA_RULE: boundaries with less of their length on creases merge
+  double protrusion_ratio = 8.0;     // MINIMA_RULE: ... unless the smaller side is this many times the disk its boundary spans
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -72,6 +74,8 @@ struct Segmentation_settings
       fail("concavity_threshold must be finite and non-negative");
     if(!(crease_fraction >= 0 && crease_fraction <= 1))
       fail("crease_fraction must lie in [0, 1]");
+    if(!(protrusion_ratio >= 0)) // +infinity: no boundary is kept for its protrusion
+      fail("protrusion_ratio must be non-negative");
     saliency.check(function_name);
   }
 };
@@ -188,8 +192,14 @@ public:
   // boundary's strength and the part's size), the smaller side first on a tie. So a big part
   // behind a fair crease outlives a small piece behind a slightly better one: a target count
   // is reached by merging small pieces rather than whole parts.
+  // A boundary below `threshold` is still kept, unless there are too many segments, when the
+  // smaller side protrudes: its area is at least `protrusion_ratio` times that of a disk with
+  // the boundary's length as perimeter, l^2 / (4 pi) (Hoffman and Singh's protrusion, part
+  // area over base, with the base measured by its boundary). A limb of radius r and length L
+  // has the ratio 2 L / r, so 8 keeps limbs four radii long that meet the body without a
+  // crease (a human's legs), and no flat or blob-like piece (a disk has 1, a hemisphere 2).
   void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
-                             double crease_factor)
+                             double crease_factor, double protrusion_ratio)
   {
     struct Boundary { double length = 0, concavity = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
@@ -235,9 +245,12 @@ public:
       for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
       {
         const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
-        if(score >= threshold && alive <= maximum_count)
+        const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
+        const double length = it->second.length;
+        const bool protrudes = smaller_area * 4.0 * CGAL_PI >= protrusion_ratio * length * length;
+        if((score >= threshold || protrudes) && alive <= maximum_count)
           continue;
-        const double smaller = (std::min)(area_[it->first.first], area_[it->first.second]) / total_area;
+        const double smaller = smaller_area / total_area;
         const std::pair<double, double> key{score * std::sqrt(smaller), smaller};
         if(key < weakest_key) { weakest_key = key; weakest = it; }
       }
@@ -446,7 +459,7 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
     segments.merge_weak_boundaries(settings.number_of_segments > 0 ? std::numeric_limits<double>::infinity()
                                                                    : settings.crease_fraction,
                                    budget, settings.number_of_segments > 0 ? settings.number_of_segments : 1,
-                                   settings.concavity_threshold);
+                                   settings.concavity_threshold, settings.protrusion_ratio);
   // Without the merging, the smallest segments join a neighbour while there are more than the budget.
   segments.merge_small(sliver_area, budget);
   return segments.compact();
