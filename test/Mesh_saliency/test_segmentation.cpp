@@ -172,7 +172,7 @@ BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
     for(std::size_t f = 0; f < arrays.number_of_faces; ++f) (first(f) ? a : b).push_back(msi::Index(f));
     table.add(a);
     table.add(b);
-    table.merge_weak_boundaries(0.4, 16, 1, 3.0, 8.0);
+    table.merge_weak_boundaries(0.4, 16, 1, 3.0, 7.0);
     return table.number_alive();
   };
   const Shape sphere = ms::make_icosphere(4);
@@ -184,8 +184,8 @@ BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
 {
   // a capsule of radius 0.1 cut across its smooth cylinder: no concave edge on the cut, but an
-  // end piece 1.2 long (ratio 2 L / r = 24, and more with its cap) protrudes and is kept, while
-  // an end piece 0.1 long (ratio 2 L / r + 2 = 4) is merged
+  // end piece 1.2 long (ratio 2 + 2 L / r = 26) protrudes and is kept, while
+  // an end piece 0.1 long (ratio 2 + 2 L / r = 4) is merged
   const Shape shape = capsule(0.1, 2.0, 32, 8, 40);
   auto merged_count = [&](double cut_height) {
     const auto mesh = to_mesh<Surface_mesh>(shape);
@@ -201,7 +201,7 @@ BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
     }
     table.add(low);
     table.add(high);
-    table.merge_weak_boundaries(0.4, 16, 1, 3.0, 8.0);
+    table.merge_weak_boundaries(0.4, 16, 1, 3.0, 7.0);
     return table.number_alive();
   };
   BOOST_TEST(merged_count(1.2) == 2u);
@@ -221,7 +221,7 @@ BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
   for(std::size_t f = 0; f < arrays.number_of_faces; ++f) parts[shape.part_of_triangle[f]].push_back(msi::Index(f));
   for(const auto& part : parts) BOOST_TEST_REQUIRE(!part.empty());
   for(auto& part : parts) table.add(part);
-  table.merge_weak_boundaries(0.4, 2, 2, 3.0, 8.0);
+  table.merge_weak_boundaries(0.4, 2, 2, 3.0, 7.0);
   BOOST_TEST(table.number_alive() == 2u);
   BOOST_TEST(segment_of[parts[1].front()] != segment_of[parts[0].front()]);
   BOOST_TEST(segment_of[parts[2].front()] == segment_of[parts[0].front()]);

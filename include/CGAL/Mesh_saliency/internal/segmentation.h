@@ -46,7 +46,7 @@ struct Segmentation_settings
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
   double concavity_threshold = 3.0; // MINIMA_RULE: a crease edge is this many times more concave than the mesh's mean
   double crease_fraction = 0.4;      // MINIMA_RULE: boundaries with less of their length on creases merge
-  double protrusion_ratio = 8.0;     // MINIMA_RULE: ... unless the smaller side is this many times the disk its boundary spans
+  double protrusion_ratio = 7.0;     // MINIMA_RULE: ... unless the smaller side is this many times the disk its boundary spans
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -195,9 +195,10 @@ public:
   // A boundary below `threshold` is still kept, unless there are too many segments, when the
   // smaller side protrudes: its area is at least `protrusion_ratio` times that of a disk with
   // the boundary's length as perimeter, l^2 / (4 pi) (Hoffman and Singh's protrusion, part
-  // area over base, with the base measured by its boundary). A limb of radius r and length L
-  // has the ratio 2 L / r, so 8 keeps limbs four radii long that meet the body without a
-  // crease (a human's legs), and no flat or blob-like piece (a disk has 1, a hemisphere 2).
+  // area over base, with the base measured by its boundary). A capped limb of radius r and
+  // length L has the ratio 2 + 2 L / r, so 7 keeps limbs longer than 2.5 radii that meet the
+  // body without a crease (a human's legs), and no flat or blob-like piece (a disk has 1, a
+  // hemisphere 2).
   void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
                              double crease_factor, double protrusion_ratio)
   {
