@@ -192,13 +192,16 @@ public:
   // boundary's strength and the part's size), the smaller side first on a tie. So a big part
   // behind a fair crease outlives a small piece behind a slightly better one: a target count
   // is reached by merging small pieces rather than whole parts.
-  // A boundary below `threshold` is still kept, unless there are too many segments, when the
-  // smaller side protrudes: its area is at least `protrusion_ratio` times that of a disk with
-  // the boundary's length as perimeter, l^2 / (4 pi) (Hoffman and Singh's protrusion, part
-  // area over base, with the base measured by its boundary). A capped limb of radius r and
-  // length L has the ratio 2 + 2 L / r, so 7 keeps limbs longer than 2.5 radii that meet the
-  // body without a crease (a human's legs), and no flat or blob-like piece (a disk has 1, a
-  // hemisphere 2).
+  // A boundary below `threshold` is still kept, unless there are too many segments, when it
+  // is short for the smaller side: that side's area is at least `protrusion_ratio` times the
+  // area of a disk with the boundary's length as perimeter, l^2 / (4 pi). This is Hoffman and
+  // Singh's protrusion (part area over base area) with the base measured by the boundary, and
+  // the short-cut rule (people cut parts where the cut is short). A capped limb of radius r
+  // and length L has the ratio 2 + 2 L / r, so 7 keeps limbs longer than 2.5 radii that meet
+  // the body without a crease (a human's legs), and no flat or blob-like piece (a disk has 1,
+  // a hemisphere 2). The length is the shared boundary's, not the side's whole perimeter: a
+  // neck between two pieces counts even where the pieces also border others (measured: the
+  // whole perimeter gives 1 - RI 0.132-0.134 instead of 0.129 on the development split).
   void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
                              double crease_factor, double protrusion_ratio)
   {
