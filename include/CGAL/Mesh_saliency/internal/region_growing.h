@@ -12,6 +12,7 @@
 #include <CGAL/Mesh_saliency/internal/rings.h>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -22,6 +23,8 @@ struct Growth_settings
 {
   double minimum_part_size = 0.01; // PR_min: below it a part takes every face it reaches
   unsigned maximum_passes = 256;   // guard: each pass after the first re-examines the boundary
+  // Growth gives up once the part's surface area exceeds this: the caller refuses such a part.
+  double maximum_area = std::numeric_limits<double>::infinity();
 };
 
 // Saliency-optimised region growing (paper §5.3, Alg. 2). `part` must be empty; it grows
@@ -30,7 +33,8 @@ struct Growth_settings
 // part saliency PS (or while RS(P) < PR_min), and the search continues from the faces that
 // joined. The next pass starts from the part's faces next to the faces refused, since PS
 // has changed since. Growth stops at the first pass that adds nothing (Alg. 2 never resets
-// its flag; here it is reset per pass). Returns the part's faces, in the order they joined.
+// its flag; here it is reset per pass), or as soon as the part's area exceeds
+// `maximum_area`. Returns the part's faces, in the order they joined.
 // Cost: O(|P| + passes * |boundary|), each face insertion O(1).
 template <class Available>
 std::vector<Index> grow_region(const Mesh_arrays& mesh, const Dual_graph& graph, Face_workspace& workspace,
@@ -77,8 +81,10 @@ std::vector<Index> grow_region(const Mesh_arrays& mesh, const Dual_graph& graph,
       part.insert(f);
       members.push_back(f);
     }
+  double area = 0;
+  for(Index f : members) area += mesh.face_areas[f];
   std::vector<Index> sources = members, refused;
-  for(unsigned pass = 0; pass < settings.maximum_passes && !sources.empty(); ++pass)
+  for(unsigned pass = 0; pass < settings.maximum_passes && !sources.empty() && area <= settings.maximum_area; ++pass)
   {
     std::size_t joined = 0;
     refused.clear();
@@ -86,12 +92,13 @@ std::vector<Index> grow_region(const Mesh_arrays& mesh, const Dual_graph& graph,
         graph, workspace, sources, [&](Index f) { return part.contains(f); },
         [&](Index g) { return available(g) && !part.contains(g); },
         [&](Index f, Index) {
-          if(part.contains(f))
-            return; // a source
+          if(part.contains(f) || area > settings.maximum_area)
+            return; // a source, or growth given up
           if(part.relative_size() < settings.minimum_part_size || part.saliency_with(f) > part.saliency())
           {
             part.insert(f);
             members.push_back(f);
+            area += mesh.face_areas[f];
             ++joined;
           }
           else

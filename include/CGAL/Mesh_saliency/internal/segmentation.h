@@ -379,7 +379,12 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
       merge_by_concavity && settings.number_of_segments > 0
           ? (std::max)(settings.maximum_number_of_segments, 2 * budget) : budget;
   std::vector<char> used(mesh.number_of_vertices, 0);
-  const Growth_settings growth{settings.minimum_part_size};
+  Growth_settings growth;
+  growth.minimum_part_size = settings.minimum_part_size;
+  // A part that would leave less than PR_min of the surface is the body, not a part: refused
+  // (before and after the smoothing), and its growth given up as soon as it is that large
+  // (measured: this refusal takes 1 - RI from 0.140 to 0.134 on the development split).
+  const double minimum_remainder = settings.minimum_part_size * mesh.total_area;
   // A band deeper than `maximum_band_depth` rings is not cut at once (the max flow grows
   // faster than the band): the cut runs on bands of that depth, each centred on the previous
   // cut, as many times as it takes to cover the full depth, or until the boundary stays put.
@@ -416,11 +421,17 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
     std::vector<Index> grown;
     {
       Phase_clock clock(time.region_growing);
+      growth.maximum_area = remaining_area - minimum_remainder;
       grown = grow_region(mesh, graph, workspace, part, seed, available, growth);
       part.clear(grown);
     }
-    if(grown.empty() || grown.size() >= remaining_faces)
-      continue; // the part would be the whole remainder: not a part
+    const auto area_of = [&](const std::vector<Index>& faces) {
+      double sum = 0;
+      for(Index f : faces) sum += mesh.face_areas[f];
+      return sum;
+    };
+    if(grown.empty() || grown.size() >= remaining_faces || remaining_area - area_of(grown) < minimum_remainder)
+      continue;
 
     std::vector<Index> smoothed;
     {
@@ -437,12 +448,16 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
       }
       for(Index f : smoothed) in_part[f] = 0;
     }
-    // A part that would leave less than PR_min of the surface is the body, not a part.
-    double part_area = 0;
-    for(Index f : smoothed) part_area += mesh.face_areas[f];
     if(smoothed.empty() || smoothed.size() >= remaining_faces ||
-       remaining_area - part_area < settings.minimum_part_size * mesh.total_area)
+       remaining_area - area_of(smoothed) < minimum_remainder)
+    {
+      // Any vertex this growth reached would seed the same body again: none seeds any more.
+      // (On a development-split octopus the body otherwise took the remaining 56 iterations,
+      // and the method was only 6 times faster than SDF there.)
+      for(Index f : grown)
+        for(Index v : mesh.face_vertices[f]) used[v] = 1;
       continue;
+    }
     for(Index f : smoothed)
     {
       moment = moment + (-mesh.face_areas[f]) * face_centroid[f];
