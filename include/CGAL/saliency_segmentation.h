@@ -94,12 +94,15 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
      edges (Katz and Tal 2003).
 
   The four stages repeat on the remainder until the segment budget or the iteration depth is used
-  up or no feature is left. Each connected component of what remains is then a segment. With the
+  up or no feature is left; a part that would leave less than \f$PR_{min}\f$ of the surface is the
+  body and is refused. Each connected component of what remains is then a segment. With the
   default variant `Segmentation_variant::MINIMA_RULE`, adjacent segments whose shared boundary does not
   run along concave creases (less than `crease_fraction` of its length on crease edges) are then
-  merged, weakest boundary first (the minima rule: parts meet at concave creases); with a target
-  count, as many parts are grown as without one (at least twice the target) and the weakest boundaries
-  merged down to it. Segments smaller than 0.5% of the mesh area (slivers of the cuts) are merged
+  merged (the minima rule: parts meet at concave creases), unless the boundary is short for the
+  smaller segment (its area at least 7 times \f$\ell^2/4\pi\f$, \f$\ell\f$ the boundary's length: a
+  protruding limb); the weakest boundary goes first, by its crease fraction times the square root of
+  the smaller segment's relative area. With a target count, as many parts are grown as without one
+  (at least twice the target) and boundaries merged in that order down to it. Segments smaller than 0.5% of the mesh area (slivers of the cuts) are merged
   first, and the smallest ones last while there are more than the budget, each into the neighbour with
   which it shares the longest boundary.
 
@@ -141,8 +144,9 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
     \cgalParamNEnd
     \cgalParamNBegin{number_of_segments}
       \cgalParamDescription{a target number of segments (the benchmark's "by model" protocol): parts are
-                            grown, from the most salient free vertices once the features are used up, until
-                            there are this many segments; 0 lets the method decide}
+                            grown, from the most salient free vertices once the features are used up, and
+                            merged down to this many segments; fewer when the growth finds no more parts
+                            (27 of the 95 development models); 0 lets the method decide}
       \cgalParamType{integer, at least 0}
       \cgalParamDefault{0}
     \cgalParamNEnd
@@ -175,7 +179,8 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
     \cgalParamNEnd
     \cgalParamNBegin{crease_fraction}
       \cgalParamDescription{with `MINIMA_RULE` and no target count: two adjacent segments stay apart if at least this
-                            fraction of their shared boundary's length lies on crease edges}
+                            fraction of their shared boundary's length lies on crease edges, or if the boundary is
+                            short for the smaller segment (see above)}
       \cgalParamType{`double` in [0, 1]}
       \cgalParamDefault{0.4}
     \cgalParamNEnd

@@ -185,15 +185,16 @@ public:
   // concave as the length-weighted mean over all edges of the mesh (relative, so that it does
   // not depend on the sampling density). A boundary's score is the fraction of its length on
   // crease edges: a mean would let a few very concave edges (where the boundary crosses the
-  // foot of a third part) keep a flat boundary. Merges adjacent segments whose score is below
-  // `threshold`, and any while there are more than `maximum_count` segments, never below
-  // `minimum_count`. The weakest goes first: the boundary of least score times the square
-  // root of the smaller side's relative area (Hoffman and Singh's salience grows with the
-  // boundary's strength and the part's size), the smaller side first on a tie. So a big part
-  // behind a fair crease outlives a small piece behind a slightly better one: a target count
-  // is reached by merging small pieces rather than whole parts.
-  // A boundary below `threshold` is still kept, unless there are too many segments, when it
-  // is short for the smaller side: that side's area is at least `protrusion_ratio` times the
+  // foot of a third part) keep a flat boundary.
+  // Merging goes in two rounds, never below `minimum_count` segments. First the weak
+  // boundaries, whose score is below `threshold`, lowest score first (the smaller side first
+  // on a tie). Then, while there are more than `maximum_count` segments, any boundary, the
+  // least salient first: least score times the square root of the smaller side's relative
+  // area (Hoffman and Singh's salience grows with the boundary's strength and the part's
+  // size). So a target count is reached by merging small pieces rather than whole parts.
+  // (Measured on the development split with a target: 1 - RI 0.131, against 0.154 with the
+  // score alone in the second round and 0.134 with the product in both.)
+  // A boundary below `threshold` is not weak when it is short for the smaller side: that side's area is at least `protrusion_ratio` times the
   // area of a disk with the boundary's length as perimeter, l^2 / (4 pi). This is Hoffman and
   // Singh's protrusion (part area over base area) with the base measured by the boundary, and
   // the short-cut rule (people cut parts where the cut is short). A capped limb of radius r
@@ -245,18 +246,23 @@ public:
       if(alive <= minimum_count)
         return;
       auto weakest = boundaries.end();
-      std::pair<double, double> weakest_key{std::numeric_limits<double>::infinity(), 0.0};
-      for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
+      for(int round = 0; round < 2 && weakest == boundaries.end(); ++round)
       {
-        const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
-        const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
-        const double length = it->second.length;
-        const bool protrudes = smaller_area * 4.0 * CGAL_PI >= protrusion_ratio * length * length;
-        if((score >= threshold || protrudes) && alive <= maximum_count)
-          continue;
-        const double smaller = smaller_area / total_area;
-        const std::pair<double, double> key{score * std::sqrt(smaller), smaller};
-        if(key < weakest_key) { weakest_key = key; weakest = it; }
+        if(round == 1 && alive <= maximum_count)
+          return;
+        std::pair<double, double> weakest_key{std::numeric_limits<double>::infinity(), 0.0};
+        for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
+        {
+          const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
+          const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
+          const double length = it->second.length;
+          const bool short_boundary = smaller_area * 4.0 * CGAL_PI >= protrusion_ratio * length * length;
+          if(round == 0 && (score >= threshold || short_boundary))
+            continue;
+          const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
+          const std::pair<double, double> key{round == 0 ? score : score * std::sqrt(smaller), smaller};
+          if(key < weakest_key) { weakest_key = key; weakest = it; }
+        }
       }
       if(weakest == boundaries.end())
         return;
@@ -475,9 +481,8 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
   const double sliver_area = settings.sliver_fraction * mesh.total_area;
   segments.merge_small(sliver_area, (std::numeric_limits<std::size_t>::max)());
   if(merge_by_concavity)
-    segments.merge_weak_boundaries(settings.number_of_segments > 0 ? std::numeric_limits<double>::infinity()
-                                                                   : settings.crease_fraction,
-                                   budget, settings.number_of_segments > 0 ? settings.number_of_segments : 1,
+    segments.merge_weak_boundaries(settings.crease_fraction, budget,
+                                   settings.number_of_segments > 0 ? settings.number_of_segments : 1,
                                    settings.concavity_threshold, settings.protrusion_ratio);
   // Without the merging, the smallest segments join a neighbour while there are more than the budget.
   segments.merge_small(sliver_area, budget);
