@@ -193,7 +193,7 @@ public:
   // area (Hoffman and Singh's salience grows with the boundary's strength and the part's
   // size). So a target count is reached by merging small pieces rather than whole parts.
   // (Measured on the development split with a target: 1 - RI 0.131, against 0.154 with the
-  // score alone in the second round and 0.134 with the product in both.)
+  // score alone in both rounds and 0.134 with the product in both.)
   // A boundary below `threshold` is not weak when it is short for the smaller side: that side's area is at least `protrusion_ratio` times the
   // area of a disk with the boundary's length as perimeter, l^2 / (4 pi). This is Hoffman and
   // Singh's protrusion (part area over base area) with the base measured by the boundary, and
