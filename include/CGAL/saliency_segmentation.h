@@ -98,12 +98,14 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   body and is refused. Each connected component of what remains is then a segment. With the
   default variant `Segmentation_variant::MINIMA_RULE`, adjacent segments whose shared boundary does not
   run along concave creases (less than `crease_fraction` of its length on crease edges) are then
-  merged (the minima rule: parts meet at concave creases), unless the boundary is short for the
-  smaller segment (its area at least 7 times \f$\ell^2/4\pi\f$, \f$\ell\f$ the boundary's length: a
-  protruding limb); the weakest boundary goes first, by its crease fraction times the square root of
-  the smaller segment's relative area. With a target count, as many parts are grown as without one
-  (at least twice the target) and boundaries merged in that order down to it. Segments smaller than 0.5% of the mesh area (slivers of the cuts) are merged
-  first, and the smallest ones last while there are more than the budget, each into the neighbour with
+  merged, lowest crease fraction first (the minima rule: parts meet at concave creases), unless the
+  boundary is short for the smaller segment (its area at least 7 times \f$\ell^2/4\pi\f$, \f$\ell\f$
+  the boundary's length: a protruding limb). While there are still more segments than the budget
+  or the target, any boundary is merged, the least crease fraction times the square root of the
+  smaller segment's relative area first. With a target count, as many parts are grown as without
+  one (at least twice the target), and the merging stops at the target. Segments smaller than 0.5%
+  of the mesh area (slivers of the cuts) are merged first, and the smallest ones last while there
+  are more than the budget, each into the neighbour with
   which it shares the longest boundary.
 
   The defaults were chosen by measurement on the Princeton benchmark's development split (95 models),

@@ -194,8 +194,9 @@ public:
   // size). So a target count is reached by merging small pieces rather than whole parts.
   // (Measured on the development split with a target: 1 - RI 0.131, against 0.154 with the
   // score alone in both rounds and 0.134 with the product in both.)
-  // A boundary below `threshold` is not weak when it is short for the smaller side: that side's area is at least `protrusion_ratio` times the
-  // area of a disk with the boundary's length as perimeter, l^2 / (4 pi). This is Hoffman and
+  // A boundary below `threshold` is not weak when it is short for the smaller side: that
+  // side's area is at least `protrusion_ratio` times the area of a disk with the boundary's
+  // length as perimeter, l^2 / (4 pi). This is Hoffman and
   // Singh's protrusion (part area over base area) with the base measured by the boundary, and
   // the short-cut rule (people cut parts where the cut is short). A capped limb of radius r
   // and length L has the ratio 2 + 2 L / r, so 7 keeps limbs longer than 2.5 radii that meet
