@@ -13,6 +13,7 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <random>
@@ -159,53 +160,65 @@ BOOST_AUTO_TEST_CASE(the_paper_variant_finds_every_limb)
   }
 }
 
+// The minima-rule merging alone, with the package's defaults (crease fraction 0.4, concavity
+// threshold 3, protrusion ratio 7), on segments given by a label per face of `shape`: returns
+// the segment of every face after the merging.
+std::vector<msi::Index> merge_labelled_segments(const Shape& shape, const std::function<std::size_t(std::size_t)>& label,
+                                                std::size_t maximum_count, std::size_t minimum_count)
+{
+  const msi::Mesh_arrays arrays =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
+  std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+  msi::Segment_table table(arrays, segment_of);
+  std::vector<std::vector<msi::Index>> segments;
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+  {
+    const std::size_t l = label(f);
+    if(l >= segments.size()) segments.resize(l + 1);
+    segments[l].push_back(msi::Index(f));
+  }
+  for(auto& segment : segments)
+  {
+    BOOST_TEST_REQUIRE(!segment.empty());
+    table.add(segment);
+  }
+  const msi::Segmentation_settings defaults;
+  table.merge_weak_boundaries(defaults.crease_fraction, maximum_count, minimum_count, defaults.concavity_threshold,
+                              defaults.protrusion_ratio);
+  return segment_of;
+}
+
+std::size_t number_of_segments(const std::vector<msi::Index>& segment_of)
+{
+  return std::set<msi::Index>(segment_of.begin(), segment_of.end()).size();
+}
+
 BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
 {
   // segments: the upper and lower halves of a sphere (no concave edge between them), and the
   // limb of a limbed sphere against its body (a concave crease between them)
-  auto merged_count = [](const Shape& shape, const std::function<bool(std::size_t)>& first) {
-    const auto mesh = to_mesh<Surface_mesh>(shape);
-    const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
-    std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
-    msi::Segment_table table(arrays, segment_of);
-    std::vector<msi::Index> a, b;
-    for(std::size_t f = 0; f < arrays.number_of_faces; ++f) (first(f) ? a : b).push_back(msi::Index(f));
-    table.add(a);
-    table.add(b);
-    table.merge_weak_boundaries(0.4, 16, 1, 3.0, 7.0);
-    return table.number_alive();
-  };
   const Shape sphere = ms::make_icosphere(4);
-  BOOST_TEST(merged_count(sphere, [&](std::size_t f) { return sphere.points[sphere.triangles[f][0]][2] > 0; }) == 1u);
+  const auto upper = [&](std::size_t f) { return std::size_t(sphere.points[sphere.triangles[f][0]][2] > 0); };
+  BOOST_TEST(number_of_segments(merge_labelled_segments(sphere, upper, 16, 1)) == 1u);
   const Shape limbed = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.4, 1.0}});
-  BOOST_TEST(merged_count(limbed, [&](std::size_t f) { return limbed.part_of_triangle[f] == 1; }) == 2u);
+  const auto part = [&](std::size_t f) { return limbed.part_of_triangle[f]; };
+  BOOST_TEST(number_of_segments(merge_labelled_segments(limbed, part, 16, 1)) == 2u);
 }
 
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
 {
   // a capsule of radius 0.1 cut across its smooth cylinder: no concave edge on the cut, but an
-  // end piece 1.2 long (ratio 2 + 2 L / r = 26) protrudes and is kept, while
-  // an end piece 0.1 long (ratio 2 + 2 L / r = 4) is merged
+  // end piece 1.2 long (ratio 2 + 2 L / r = 26) protrudes and is kept, while an end piece 0.1
+  // long (ratio 2 + 2 L / r = 4) is merged
   const Shape shape = capsule(0.1, 2.0, 32, 8, 40);
-  auto merged_count = [&](double cut_height) {
-    const auto mesh = to_mesh<Surface_mesh>(shape);
-    const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
-    std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
-    msi::Segment_table table(arrays, segment_of);
-    std::vector<msi::Index> low, high;
-    for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
-    {
-      const auto& fv = arrays.face_vertices[f];
-      const double z = (arrays.points[fv[0]][2] + arrays.points[fv[1]][2] + arrays.points[fv[2]][2]) / 3;
-      (z < cut_height ? low : high).push_back(msi::Index(f));
-    }
-    table.add(low);
-    table.add(high);
-    table.merge_weak_boundaries(0.4, 16, 1, 3.0, 7.0);
-    return table.number_alive();
+  const auto below = [&](double height) {
+    return [&shape, height](std::size_t f) {
+      const auto& t = shape.triangles[f];
+      return std::size_t((shape.points[t[0]][2] + shape.points[t[1]][2] + shape.points[t[2]][2]) / 3 < height);
+    };
   };
-  BOOST_TEST(merged_count(1.2) == 2u);
-  BOOST_TEST(merged_count(0.1) == 1u);
+  BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(1.2), 16, 1)) == 2u);
+  BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(0.1), 16, 1)) == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
@@ -213,18 +226,14 @@ BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
   // a body with a wide limb and a thin one, both behind concave creases: asked for two
   // segments, the merging joins the thin limb to the body and keeps the wide one
   const Shape shape = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.5, 0.8}, {{1, 0, 0}, 0.25, 0.8}});
-  const auto mesh = to_mesh<Surface_mesh>(shape);
-  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
-  std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
-  msi::Segment_table table(arrays, segment_of);
-  std::vector<std::vector<msi::Index>> parts(3);
-  for(std::size_t f = 0; f < arrays.number_of_faces; ++f) parts[shape.part_of_triangle[f]].push_back(msi::Index(f));
-  for(const auto& part : parts) BOOST_TEST_REQUIRE(!part.empty());
-  for(auto& part : parts) table.add(part);
-  table.merge_weak_boundaries(0.4, 2, 2, 3.0, 7.0);
-  BOOST_TEST(table.number_alive() == 2u);
-  BOOST_TEST(segment_of[parts[1].front()] != segment_of[parts[0].front()]);
-  BOOST_TEST(segment_of[parts[2].front()] == segment_of[parts[0].front()]);
+  const auto segment_of = merge_labelled_segments(shape, [&](std::size_t f) { return shape.part_of_triangle[f]; }, 2, 2);
+  BOOST_TEST(number_of_segments(segment_of) == 2u);
+  auto segment_of_part = [&](std::size_t part) {
+    const auto it = std::find(shape.part_of_triangle.begin(), shape.part_of_triangle.end(), part);
+    return segment_of[std::size_t(it - shape.part_of_triangle.begin())];
+  };
+  BOOST_TEST(segment_of_part(1) != segment_of_part(0));
+  BOOST_TEST(segment_of_part(2) == segment_of_part(0));
 }
 
 BOOST_AUTO_TEST_CASE(target_number_of_segments_is_honoured)

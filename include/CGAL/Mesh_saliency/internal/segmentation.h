@@ -196,14 +196,14 @@ public:
   // score alone in both rounds and 0.134 with the product in both.)
   // A boundary below `threshold` is not weak when it is short for the smaller side: that
   // side's area is at least `protrusion_ratio` times the area of a disk with the boundary's
-  // length as perimeter, l^2 / (4 pi). This is Hoffman and
-  // Singh's protrusion (part area over base area) with the base measured by the boundary, and
-  // the short-cut rule (people cut parts where the cut is short). A capped limb of radius r
-  // and length L has the ratio 2 + 2 L / r, so 7 keeps limbs longer than 2.5 radii that meet
-  // the body without a crease (a human's legs), and no flat or blob-like piece (a disk has 1,
-  // a hemisphere 2). The length is the shared boundary's, not the side's whole perimeter: a
-  // neck between two pieces counts even where the pieces also border others (measured: the
-  // whole perimeter gives 1 - RI 0.132-0.134 instead of 0.129 on the development split).
+  // length as perimeter, l^2 / (4 pi). This is Hoffman and Singh's protrusion (part area over
+  // base area) with the base measured by the boundary, and the short-cut rule (people cut
+  // parts where the cut is short). A capped limb of radius r and length L has the ratio
+  // 2 + 2 L / r, so 7 keeps limbs longer than 2.5 radii that meet the body without a crease (a
+  // human's legs), and no flat or blob-like piece (a disk has 1, a hemisphere 2). The length
+  // is the shared boundary's, not the side's whole perimeter: a neck between two pieces
+  // counts even where the pieces also border others (measured: the whole perimeter gives
+  // 1 - RI 0.132-0.134 instead of 0.129 on the development split).
   void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
                              double crease_factor, double protrusion_ratio)
   {
@@ -369,6 +369,11 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
     remaining_area += mesh.face_areas[f];
   }
   std::size_t remaining_faces = n;
+  const auto area_of = [&](const std::vector<Index>& faces) {
+    double sum = 0;
+    for(Index f : faces) sum += mesh.face_areas[f];
+    return sum;
+  };
   auto available = [&](Index f) { return segment_of[f] == no_index; };
   auto vertex_is_free = [&](Index v) {
     for(std::size_t j = mesh.vertex_faces.begin(v); j < mesh.vertex_faces.end(v); ++j)
@@ -432,11 +437,6 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
       grown = grow_region(mesh, graph, workspace, part, seed, available, growth);
       part.clear(grown);
     }
-    const auto area_of = [&](const std::vector<Index>& faces) {
-      double sum = 0;
-      for(Index f : faces) sum += mesh.face_areas[f];
-      return sum;
-    };
     if(grown.empty() || grown.size() >= remaining_faces || remaining_area - area_of(grown) < minimum_remainder)
       continue;
 
