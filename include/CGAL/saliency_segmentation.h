@@ -96,7 +96,11 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   The four stages repeat on the remainder until the segment budget or the iteration depth is used
   up or no feature is left; a part that would leave less than \f$PR_{min}\f$ of the surface is the
   body and is refused. Each connected component of what remains is then a segment. With the
-  default variant `Segmentation_variant::MINIMA_RULE`, adjacent segments whose shared boundary does not
+  default variant `Segmentation_variant::MINIMA_RULE`, sub-parts are then cut from every segment:
+  from each feature inside it, a region grows within the segment (everything it reaches up to
+  \f$PR_{min}/2\f$, then by part saliency) and is cut, and becomes a segment if it is at most a
+  third of the segment (this finds the protrusions smaller than \f$PR_{min}\f$ that a part's
+  growth ran past, such as a table's legs). Then adjacent segments whose shared boundary does not
   run along concave creases (less than `crease_fraction` of its length on crease edges) are then
   merged, lowest crease fraction first (the minima rule: parts meet at concave creases), unless the
   boundary is short for the smaller segment (its area at least 7 times \f$\ell^2/4\pi\f$, \f$\ell\f$
@@ -123,7 +127,8 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   \param saliency the vertex saliency, as computed by `vertex_saliency_values()` (values in [0, 1];
          any finite values are accepted)
   \param segment_ids receives the segment id of every face, in [0, n); ids number the parts in the
-         order they were grown, then the pieces of the remainder in the order of their first face.
+         order they were grown, then the pieces of the remainder in the order of their first face,
+         then the sub-parts in the order they were cut.
          Every segment is edge-connected.
   \param np an optional sequence of named parameters among the ones listed below, and those of
             `vertex_saliency_values()` (used for the part saliency's weights)

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -234,6 +235,95 @@ BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
   };
   BOOST_TEST(segment_of_part(1) != segment_of_part(0));
   BOOST_TEST(segment_of_part(2) == segment_of_part(0));
+}
+
+// One segment holding the whole of `shape`; returns the segment of every face after
+// cut_sub_parts() with the package's defaults but the given sub-part fraction.
+std::vector<msi::Index> cut_sub_parts_of_whole(const Shape& shape, double sub_part_fraction)
+{
+  const msi::Mesh_arrays arrays =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
+  msi::Segmentation_settings settings;
+  settings.sub_part_fraction = sub_part_fraction;
+  msi::Vertex_factors factors;
+  const std::vector<double> saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors);
+  const std::vector<msi::Index> features = msi::salient_features(arrays, saliency, settings.saliency_threshold);
+  const msi::Dual_graph graph = msi::make_dual_graph(arrays);
+  msi::Segmentation_timings timings;
+  msi::Part_cutter cutter(arrays, graph, settings, timings);
+  std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+  msi::Segment_table table(arrays, segment_of);
+  std::vector<msi::Index> all(arrays.number_of_faces);
+  std::iota(all.begin(), all.end(), msi::Index(0));
+  table.add(all);
+  msi::cut_sub_parts(arrays, saliency, features, settings, settings.sliver_fraction * arrays.total_area, cutter,
+                     table, segment_of);
+  // the segment table's bookkeeping agrees with the ids
+  double area_sum = 0;
+  for(std::size_t s = 0; s < table.size(); ++s)
+  {
+    table.prune(s);
+    area_sum += table.area(s);
+    for(msi::Index f : table.faces(s)) BOOST_REQUIRE_EQUAL(segment_of[f], msi::Index(s));
+  }
+  BOOST_TEST(area_sum == arrays.total_area, boost::test_tools::tolerance(1e-9));
+  return segment_of;
+}
+
+BOOST_AUTO_TEST_CASE(sub_parts_are_cut_from_a_segment_at_their_creases)
+{
+  // a limbed sphere as one segment: each limb, the small one (2.3 % of the surface, below
+  // PR_min) too, is cut from it as a segment of its own; the body stays the largest
+  const Shape shape = ms::make_limbed_sphere(5, {{{0, 0, 1}, 0.5, 1.0}, {{std::sin(0.8), 0, std::cos(0.8)}, 0.15, 0.4}});
+  const std::vector<msi::Index> segment_of = cut_sub_parts_of_whole(shape, 1.0 / 3.0);
+  for(std::size_t limb : {1u, 2u})
+  {
+    std::map<msi::Index, std::size_t> overlap, size_of;
+    std::size_t limb_size = 0;
+    for(std::size_t f = 0; f < segment_of.size(); ++f)
+    {
+      ++size_of[segment_of[f]];
+      if(shape.part_of_triangle[f] == limb) { ++overlap[segment_of[f]]; ++limb_size; }
+    }
+    const auto best = std::max_element(overlap.begin(), overlap.end(),
+                                       [](const auto& x, const auto& y) { return x.second < y.second; });
+    BOOST_TEST_CONTEXT("limb " << limb)
+    {
+      BOOST_TEST(best->first != 0u); // not the body's segment
+      BOOST_TEST(double(best->second) / limb_size > 0.9);
+      BOOST_TEST(double(size_of[best->first] - best->second) / limb_size < 0.2);
+    }
+  }
+  // without sub-parts, and on a shape without features, the segment stays whole
+  BOOST_TEST(number_of_segments(cut_sub_parts_of_whole(shape, 0.0)) == 1u);
+  BOOST_TEST(number_of_segments(cut_sub_parts_of_whole(ms::make_icosphere(4), 1.0 / 3.0)) == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(disconnected_segments_are_split_into_their_pieces)
+{
+  // the two polar caps of a sphere in one segment, the band between them in another
+  const Shape sphere = ms::make_icosphere(4);
+  const msi::Mesh_arrays arrays =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(sphere), CGAL::parameters::default_values(), "test");
+  std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+  msi::Segment_table table(arrays, segment_of);
+  std::vector<msi::Index> caps, band, north;
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+  {
+    const double z = sphere.points[sphere.triangles[f][0]][2];
+    (std::abs(z) > 0.5 ? caps : band).push_back(msi::Index(f));
+    if(z > 0.5) north.push_back(msi::Index(f));
+  }
+  table.add(caps);
+  table.add(band);
+  msi::Face_workspace workspace(arrays.number_of_faces);
+  table.split_disconnected(msi::make_dual_graph(arrays), workspace);
+  BOOST_TEST(table.size() == 3u);
+  BOOST_TEST(number_of_segments(segment_of) == 3u);
+  const msi::Index north_id = segment_of[north.front()];
+  for(msi::Index f : north) BOOST_TEST_REQUIRE(segment_of[f] == north_id);
+  BOOST_TEST(table.faces(north_id).size() == north.size());
+  BOOST_TEST(table.faces(0).size() + table.faces(2).size() == caps.size());
 }
 
 BOOST_AUTO_TEST_CASE(target_number_of_segments_is_honoured)

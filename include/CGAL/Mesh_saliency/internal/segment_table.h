@@ -1,0 +1,280 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_SEGMENT_TABLE_H
+#define CGAL_MESH_SALIENCY_INTERNAL_SEGMENT_TABLE_H
+
+#include <CGAL/Mesh_saliency/internal/dual_graph.h>
+#include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+#include <CGAL/number_type_config.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+// Per-face segment ids, and the segments' faces, with merging of a segment into a neighbour.
+class Segment_table
+{
+public:
+  Segment_table(const Mesh_arrays& mesh, std::vector<Index>& segment_of) : mesh_(mesh), segment_of_(segment_of) {}
+
+  std::size_t add(std::vector<Index> faces)
+  {
+    for(Index f : faces) segment_of_[f] = Index(faces_.size());
+    area_.push_back(0);
+    for(Index f : faces) area_.back() += mesh_.face_areas[f];
+    faces_.push_back(std::move(faces));
+    return faces_.size() - 1;
+  }
+  std::size_t size() const { return faces_.size(); }
+  double area(std::size_t s) const { return area_[s]; }
+  const std::vector<Index>& faces(std::size_t s) const { return faces_[s]; }
+
+  // Moves `faces`, all of them in segment s, to a new segment; returns its id. The faces
+  // stay listed in s (so that a split costs the new segment's size, not s's) until prune(s).
+  std::size_t split_off(std::size_t s, std::vector<Index> faces)
+  {
+    const std::size_t t = add(std::move(faces));
+    area_[s] -= area_[t];
+    return t;
+  }
+  void prune(std::size_t s)
+  {
+    std::vector<Index>& listed = faces_[s];
+    listed.erase(std::remove_if(listed.begin(), listed.end(), [&](Index f) { return segment_of_[f] != Index(s); }),
+                 listed.end());
+  }
+
+  // Splits every segment into its edge-connected pieces; the largest piece keeps the id.
+  void split_disconnected(const Dual_graph& graph, Face_workspace& workspace)
+  {
+    const std::size_t existing = faces_.size();
+    std::vector<std::vector<Index>> pieces;
+    workspace.mark.clear();
+    for(std::size_t s = 0; s < existing; ++s)
+    {
+      pieces.clear();
+      for(Index f : faces_[s])
+      {
+        if(workspace.mark.contains(f))
+          continue;
+        pieces.emplace_back();
+        visit_faces(
+            graph, workspace, std::vector<Index>{f}, [](Index) { return true; },
+            [&](Index g) { return segment_of_[g] == Index(s); },
+            [&](Index g, Index) {
+              workspace.mark.insert(g);
+              pieces.back().push_back(g);
+            });
+      }
+      if(pieces.size() < 2)
+        continue;
+      std::sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+      for(std::size_t i = 1; i < pieces.size(); ++i)
+        split_off(s, std::move(pieces[i]));
+      prune(s);
+    }
+  }
+  std::size_t number_alive() const
+  {
+    return std::count_if(faces_.begin(), faces_.end(), [](const auto& f) { return !f.empty(); });
+  }
+
+  // The neighbour sharing the longest boundary with segment s, or no_index.
+  Index best_neighbour(std::size_t s) const
+  {
+    std::map<Index, double> shared;
+    for(Index f : faces_[s])
+      for(int side = 0; side < 3; ++side)
+      {
+        const Index g = mesh_.face_neighbors[f][side];
+        if(g == no_index || segment_of_[g] == s || segment_of_[g] == no_index)
+          continue;
+        const auto& fv = mesh_.face_vertices[f];
+        shared[segment_of_[g]] += distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
+      }
+    Index best = no_index;
+    double best_length = -1;
+    for(const auto& [t, length] : shared)
+      if(length > best_length) { best_length = length; best = t; }
+    return best;
+  }
+
+  void merge_into(std::size_t s, std::size_t t)
+  {
+    for(Index f : faces_[s]) segment_of_[f] = Index(t);
+    faces_[t].insert(faces_[t].end(), faces_[s].begin(), faces_[s].end());
+    area_[t] += area_[s];
+    faces_[s].clear();
+    area_[s] = 0;
+  }
+
+  // Merges, smallest first, the segments below `minimum_area` and then as many as needed to
+  // have at most `maximum_count`, each into the neighbour with the longest shared boundary.
+  // A segment without neighbour (a whole connected component) is left alone.
+  void merge_small(double minimum_area, std::size_t maximum_count)
+  {
+    std::vector<char> isolated(faces_.size(), 0);
+    while(true)
+    {
+      std::size_t smallest = no_index;
+      for(std::size_t s = 0; s < faces_.size(); ++s)
+        if(!faces_[s].empty() && !isolated[s] && (smallest == no_index || area_[s] < area_[smallest]))
+          smallest = s;
+      if(smallest == no_index || (area_[smallest] >= minimum_area && number_alive() <= maximum_count))
+        return;
+      const Index t = best_neighbour(smallest);
+      if(t == no_index)
+        isolated[smallest] = 1;
+      else
+        merge_into(smallest, t);
+    }
+  }
+
+  // Minima rule: two segments whose shared boundary does not run along a concave crease are
+  // not two parts. The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds
+  // inwards, 0 where it is convex; a crease edge is more than `crease_factor` times as
+  // concave as the length-weighted mean over all edges of the mesh (relative, so that it does
+  // not depend on the sampling density). A boundary's score is the fraction of its length on
+  // crease edges: a mean would let a few very concave edges (where the boundary crosses the
+  // foot of a third part) keep a flat boundary.
+  // Merging goes in two rounds, never below `minimum_count` segments. First the weak
+  // boundaries, whose score is below `threshold`, lowest score first (the smaller side first
+  // on a tie). Then, while there are more than `maximum_count` segments, any boundary, the
+  // least salient first: least score times the square root of the smaller side's relative
+  // area (Hoffman and Singh's salience grows with the boundary's strength and the part's
+  // size). So a target count is reached by merging small pieces rather than whole parts.
+  // (Measured on the development split with a target: 1 - RI 0.131, against 0.154 with the
+  // score alone in both rounds and 0.134 with the product in both.)
+  // A boundary below `threshold` is not weak when it is short for the smaller side: that
+  // side's area is at least `protrusion_ratio` times the area of a disk with the boundary's
+  // length as perimeter, l^2 / (4 pi). This is Hoffman and Singh's protrusion (part area over
+  // base area) with the base measured by the boundary, and the short-cut rule (people cut
+  // parts where the cut is short). A capped limb of radius r and length L has the ratio
+  // 2 + 2 L / r, so 7 keeps limbs longer than 2.5 radii that meet the body without a crease (a
+  // human's legs), and no flat or blob-like piece (a disk has 1, a hemisphere 2). The length
+  // is the shared boundary's, not the side's whole perimeter: a neck between two pieces
+  // counts even where the pieces also border others (measured: the whole perimeter gives
+  // 1 - RI 0.132-0.134 instead of 0.129 on the development split).
+  void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
+                             double crease_factor, double protrusion_ratio)
+  {
+    struct Boundary { double length = 0, concavity = 0; };
+    std::map<std::pair<Index, Index>, Boundary> boundaries;
+    auto for_each_edge = [&](auto&& visit) {
+      for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
+        for(int side = 0; side < 3; ++side)
+        {
+          const Index g = mesh_.face_neighbors[f][side];
+          if(g == no_index || g < f)
+            continue;
+          const auto& fv = mesh_.face_vertices[f];
+          const double length = distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
+          const Index third = opposite_vertex(g, fv[side], fv[(side + 1) % 3]);
+          const bool concave = dot(mesh_.face_normals[f], mesh_.points[third] - mesh_.points[fv[side]]) > 0;
+          const double concavity = concave ? 0.5 * (1.0 - dot(mesh_.face_normals[f], mesh_.face_normals[g])) : 0.0;
+          visit(Index(f), g, length, concavity);
+        }
+    };
+    Boundary all_edges;
+    for_each_edge([&](Index, Index, double length, double concavity) {
+      all_edges.length += length;
+      all_edges.concavity += length * concavity;
+    });
+    const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
+    // a boundary's score: the fraction of its length on crease edges, whose concavity is at
+    // least `crease_factor` times the mesh's mean
+    for_each_edge([&](Index f, Index g, double length, double concavity) {
+      if(segment_of_[f] == segment_of_[g] || segment_of_[f] == no_index || segment_of_[g] == no_index)
+        return;
+      Boundary& b = boundaries[std::minmax(segment_of_[f], segment_of_[g])];
+      b.length += length;
+      if(concavity > crease_factor * mean_concavity)
+        b.concavity += length;
+    });
+    const double total_area = std::accumulate(area_.begin(), area_.end(), 0.0);
+    while(!boundaries.empty())
+    {
+      const std::size_t alive = number_alive();
+      if(alive <= minimum_count)
+        return;
+      auto weakest = boundaries.end();
+      for(int round = 0; round < 2 && weakest == boundaries.end(); ++round)
+      {
+        if(round == 1 && alive <= maximum_count)
+          return;
+        std::pair<double, double> weakest_key{std::numeric_limits<double>::infinity(), 0.0};
+        for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
+        {
+          const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
+          const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
+          const double length = it->second.length;
+          const bool short_boundary = smaller_area * 4.0 * CGAL_PI >= protrusion_ratio * length * length;
+          if(round == 0 && (score >= threshold || short_boundary))
+            continue;
+          const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
+          const std::pair<double, double> key{round == 0 ? score : score * std::sqrt(smaller), smaller};
+          if(key < weakest_key) { weakest_key = key; weakest = it; }
+        }
+      }
+      if(weakest == boundaries.end())
+        return;
+      // the smaller segment joins the larger, which keeps the larger's id
+      Index kept = weakest->first.first, gone = weakest->first.second;
+      if(area_[gone] > area_[kept]) std::swap(kept, gone);
+      merge_into(gone, kept);
+      std::map<std::pair<Index, Index>, Boundary> updated;
+      for(const auto& [key, b] : boundaries)
+      {
+        Index a = key.first == gone ? kept : key.first, c = key.second == gone ? kept : key.second;
+        if(a == c) continue;
+        Boundary& u = updated[std::minmax(a, c)];
+        u.length += b.length;
+        u.concavity += b.concavity;
+      }
+      boundaries.swap(updated);
+    }
+  }
+
+  // Renumbers the surviving segments 0..n-1 in their order of creation; returns n.
+  std::size_t compact()
+  {
+    std::vector<Index> new_id(faces_.size(), no_index);
+    Index next = 0;
+    for(std::size_t s = 0; s < faces_.size(); ++s)
+      if(!faces_[s].empty()) new_id[s] = next++;
+    for(Index& id : segment_of_)
+      if(id != no_index) id = new_id[id];
+    return next;
+  }
+
+private:
+  Index opposite_vertex(Index face, Index a, Index b) const
+  {
+    for(Index c : mesh_.face_vertices[face])
+      if(c != a && c != b) return c;
+    return a;
+  }
+
+  const Mesh_arrays& mesh_;
+  std::vector<Index>& segment_of_;
+  std::vector<std::vector<Index>> faces_;
+  std::vector<double> area_;
+};
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_SEGMENT_TABLE_H
