@@ -539,3 +539,39 @@ BOOST_FIXTURE_TEST_CASE(minimum_cut_moves_a_jagged_boundary_onto_the_crease, Lim
   BOOST_TEST(length_after == length_crease, boost::test_tools::tolerance(0.05));
   BOOST_TEST(strength_after == strength_crease, boost::test_tools::tolerance(0.05));
 }
+
+BOOST_AUTO_TEST_CASE(a_part_thinner_than_the_fuzzy_region_keeps_its_inner_half)
+{
+  // the lower end of a capsule (radius 0.1, 2 long) up to 0.6, in a fuzzy region deeper than
+  // the part, and no crease anywhere: with the deepest ring alone as source (the tip), the
+  // cheapest cut circles the tip; with every face from half the depth on as source, the part
+  // keeps at least that inner half
+  const Shape shape = capsule(0.1, 2.0, 32, 8, 40);
+  const msi::Mesh_arrays arrays =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
+  const msi::Dual_graph graph = msi::make_dual_graph(arrays);
+  msi::Face_workspace workspace(arrays.number_of_faces);
+  std::vector<char> in_part(arrays.number_of_faces, 0);
+  std::vector<msi::Index> part;
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+  {
+    const auto& t = shape.triangles[f];
+    if(shape.points[t[0]][2] + shape.points[t[1]][2] + shape.points[t[2]][2] < 3 * 0.6)
+    {
+      in_part[f] = 1;
+      part.push_back(msi::Index(f));
+    }
+  }
+  const auto cut = [&](double inner_terminal_fraction) {
+    msi::Graph_cut_settings settings{64};
+    settings.inner_terminal_fraction = inner_terminal_fraction;
+    std::vector<char> in = in_part;
+    return msi::area_of(arrays, msi::smooth_part_boundary(arrays, graph, workspace, part, in,
+                                                           [](msi::Index) { return true; }, settings));
+  };
+  const double part_area = msi::area_of(arrays, part);
+  const double deepest_ring = cut(1.0) / part_area, inner_half = cut(0.5) / part_area;
+  BOOST_TEST_MESSAGE("area kept: deepest ring as source " << deepest_ring << ", inner half " << inner_half);
+  BOOST_TEST(deepest_ring < 0.2);
+  BOOST_TEST(inner_half > 0.4); // (here the cut runs out to the other tip: the sink side is as thin)
+}

@@ -93,11 +93,16 @@ struct Graph_cut_settings
   // Katz and Tal's angular distance eta (1 - cos): eta = 1 on concave edges, smaller on convex
   // ones, so that cuts follow concave creases (the minima rule).
   double convex_eta = 0.1;
+  // Inside the part, the faces at least this fraction as deep as the deepest ring reached
+  // (the fuzzy depth, or the part's own depth if it is thinner) are all source terminals;
+  // 1: that ring alone.
+  double inner_terminal_fraction = 1.0;
 };
 
 // Boundary smoothing (paper §5.3.1, after Katz and Tal 2003). The fuzzy region is the set
 // of available faces within `fuzzy_region_depth` face rings of the part boundary, on both
-// sides. The faces just beyond it are the terminals: source inside the part, sink outside.
+// sides. The faces just beyond it are the terminals: source inside the part (from
+// `inner_terminal_fraction` of that depth on), sink outside.
 // A minimum cut of the fuzzy region's dual graph (Boost.Graph's Boykov-Kolmogorov max-flow),
 // with capacity length(e) / (1 + d(e) / mean d) and d(e) = eta (1 - cos dihedral), decides the
 // new boundary: short, and along concave edges. Returns the part after the cut, reduced to
@@ -137,11 +142,13 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
         },
         depth_limit);
     // A side thinner than the fuzzy depth: its deepest ring becomes the terminal.
-    const Index terminal_depth = std::min(depth_limit, deepest);
+    Index terminal_depth = std::min(depth_limit, deepest);
+    if(inside && settings.inner_terminal_fraction < 1)
+      terminal_depth = std::min(terminal_depth, std::max(Index(1), Index(settings.inner_terminal_fraction * deepest)));
     std::size_t terminals = 0;
     for(const auto& [f, d] : reached)
     {
-      const bool terminal = (d == terminal_depth);
+      const bool terminal = inside ? d >= terminal_depth : d == terminal_depth;
       terminals += terminal;
       roles.emplace_back(f, terminal ? (inside ? SOURCE : SINK) : FUZZY);
     }

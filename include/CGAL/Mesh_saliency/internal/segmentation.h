@@ -50,6 +50,7 @@ struct Segmentation_settings
   double protrusion_ratio = 7.0;     // MINIMA_RULE: ... unless the smaller side is this many times the disk its boundary spans
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
   double sub_part_growth_size = 0.5;    // MINIMA_RULE: a sub-part takes every face it reaches up to this times PR_min
+  double sub_part_inner_depth = 0.5;    // MINIMA_RULE: the cut may move a sub-part's boundary inwards by this fraction of its depth
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -83,6 +84,8 @@ struct Segmentation_settings
       fail("sub_part_fraction must lie in [0, 1)");
     if(!(sub_part_growth_size >= 0) || !std::isfinite(sub_part_growth_size))
       fail("sub_part_growth_size must be finite and non-negative");
+    if(!(sub_part_inner_depth > 0 && sub_part_inner_depth <= 1))
+      fail("sub_part_inner_depth must lie in (0, 1]");
     saliency.check(function_name);
   }
 };
@@ -173,10 +176,12 @@ public:
     return grown;
   }
 
+  // `inner_depth`: see Graph_cut_settings::inner_terminal_fraction.
   template <class Available>
-  std::vector<Index> smooth(const std::vector<Index>& grown, const Available& available)
+  std::vector<Index> smooth(const std::vector<Index>& grown, const Available& available, double inner_depth = 1.0)
   {
     Phase_clock clock(time_.boundary_smoothing);
+    cut_.inner_terminal_fraction = inner_depth;
     for(Index f : grown) in_part_[f] = 1;
     std::vector<Index> smoothed = smooth_part_boundary(mesh_, graph_, workspace_, grown, in_part_, available, cut_);
     for(unsigned pass = 1; pass < band_passes_ && !smoothed.empty(); ++pass)
@@ -208,12 +213,16 @@ private:
 // the merging cannot bring back. So every segment is searched again: from each feature inside
 // it, most salient first, a region grows within the segment (taking every face it reaches up
 // to `sub_part_growth_size` times PR_min, then as in the main loop) and its boundary is cut.
-// A result between the sliver size and `sub_part_fraction` of the segment's remaining area
-// becomes a segment of its own; the merging then keeps it only where a concave crease or a
-// short boundary sets it apart. A feature that the growth reached, or a vertex of a new
-// segment, seeds no more. (Measured on the development split: 1 - RI 0.130 -> 0.117
-// automatic, 0.131 -> 0.114 by model; the fraction and the growth size have a plateau at
-// 0.25-0.35 and 0.3-0.6 of PR_min.)
+// A sub-part is thinner than the fuzzy region, so the cut's inside terminals are not its
+// deepest ring (a few faces, which the shortest cut would circle) but every face deeper than
+// `sub_part_inner_depth` of its depth. A result between the sliver size and
+// `sub_part_fraction` of the segment's remaining area becomes a segment of its own; the
+// merging then keeps it only where a concave crease or a short boundary sets it apart. A
+// feature that the growth reached, or a vertex of a new segment, seeds no more.
+// (Measured on the development split, 1 - RI without a target / by model: 0.130 / 0.131
+// without sub-parts; 0.117 / 0.114 with them and the deepest ring as terminal; 0.114 / 0.110
+// with half the depth. The fraction and the growth size have a plateau at 0.25-0.35 and
+// 0.3-0.6 of PR_min.)
 inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& saliency,
                           const std::vector<Index>& features, const Segmentation_settings& settings,
                           double sliver_area, Part_cutter& cutter, Segment_table& segments,
@@ -253,7 +262,7 @@ inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& sa
         retire(grown);
         continue;
       }
-      std::vector<Index> smoothed = cutter.smooth(grown, in_segment);
+      std::vector<Index> smoothed = cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
       const double area = area_of(mesh, smoothed);
       if(smoothed.empty() || area > largest || area < sliver_area)
       {
