@@ -153,7 +153,7 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
       \cgalParamDescription{a target number of segments (the benchmark's "by model" protocol): parts are
                             grown, from the most salient free vertices once the features are used up, and
                             merged down to this many segments; fewer when the growth finds no more parts
-                            (27 of the 95 development models); 0 lets the method decide}
+                            (15 of the 95 development models); 0 lets the method decide}
       \cgalParamType{integer, at least 0}
       \cgalParamDefault{0}
     \cgalParamNEnd
