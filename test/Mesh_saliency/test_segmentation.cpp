@@ -54,6 +54,29 @@ void check_valid_segmentation(const Mesh& mesh, const std::vector<std::size_t>& 
   }
 }
 
+// The segment holding most of the faces of the shape's part `limb` holds more than 90 % of
+// them, and other faces amounting to less than `extra` times the limb's. Returns that segment.
+template <class Id>
+Id check_limb_is_a_segment(const std::vector<Id>& ids, const Shape& shape, std::size_t limb, double extra)
+{
+  std::map<Id, std::size_t> overlap, size_of;
+  std::size_t limb_size = 0;
+  for(std::size_t f = 0; f < ids.size(); ++f)
+  {
+    ++size_of[ids[f]];
+    if(shape.part_of_triangle[f] == limb) { ++overlap[ids[f]]; ++limb_size; }
+  }
+  BOOST_TEST_REQUIRE(limb_size > 0u);
+  const auto best = std::max_element(overlap.begin(), overlap.end(),
+                                     [](const auto& x, const auto& y) { return x.second < y.second; });
+  BOOST_TEST_CONTEXT("limb " << limb)
+  {
+    BOOST_TEST(double(best->second) / limb_size > 0.9);
+    BOOST_TEST(double(size_of[best->first] - best->second) / limb_size < extra);
+  }
+  return best->first;
+}
+
 const std::vector<ms::Limb> four_limbs = {{{1, 1, 1}, 0.3, 1.2}, {{1, -1, -1}, 0.3, 1.0},
                                           {{-1, 1, -1}, 0.3, 1.1}, {{-1, -1, 1}, 0.3, 0.9}};
 
@@ -143,22 +166,7 @@ BOOST_AUTO_TEST_CASE(the_paper_variant_finds_every_limb)
   check_valid_segmentation(mesh, ids, count);
   BOOST_TEST(count >= 5u);
   for(std::size_t limb = 1; limb <= four_limbs.size(); ++limb)
-  {
-    std::map<std::size_t, std::size_t> overlap, size_of;
-    std::size_t limb_size = 0;
-    for(std::size_t f = 0; f < ids.size(); ++f)
-    {
-      ++size_of[ids[f]];
-      if(shape.part_of_triangle[f] == limb) { ++overlap[ids[f]]; ++limb_size; }
-    }
-    const auto best = std::max_element(overlap.begin(), overlap.end(),
-                                       [](const auto& x, const auto& y) { return x.second < y.second; });
-    BOOST_TEST_CONTEXT("limb " << limb)
-    {
-      BOOST_TEST(double(best->second) / limb_size > 0.9);
-      BOOST_TEST(double(size_of[best->first] - best->second) / limb_size < 0.1);
-    }
-  }
+    check_limb_is_a_segment(ids, shape, limb, 0.1);
 }
 
 // The minima-rule merging alone, with the package's defaults (crease fraction 0.4, concavity
@@ -277,23 +285,7 @@ BOOST_AUTO_TEST_CASE(sub_parts_are_cut_from_a_segment_at_their_creases)
   const Shape shape = ms::make_limbed_sphere(5, {{{0, 0, 1}, 0.5, 1.0}, {{std::sin(0.8), 0, std::cos(0.8)}, 0.15, 0.4}});
   const std::vector<msi::Index> segment_of = cut_sub_parts_of_whole(shape, 1.0 / 3.0);
   for(std::size_t limb : {1u, 2u})
-  {
-    std::map<msi::Index, std::size_t> overlap, size_of;
-    std::size_t limb_size = 0;
-    for(std::size_t f = 0; f < segment_of.size(); ++f)
-    {
-      ++size_of[segment_of[f]];
-      if(shape.part_of_triangle[f] == limb) { ++overlap[segment_of[f]]; ++limb_size; }
-    }
-    const auto best = std::max_element(overlap.begin(), overlap.end(),
-                                       [](const auto& x, const auto& y) { return x.second < y.second; });
-    BOOST_TEST_CONTEXT("limb " << limb)
-    {
-      BOOST_TEST(best->first != 0u); // not the body's segment
-      BOOST_TEST(double(best->second) / limb_size > 0.9);
-      BOOST_TEST(double(size_of[best->first] - best->second) / limb_size < 0.2);
-    }
-  }
+    BOOST_TEST(check_limb_is_a_segment(segment_of, shape, limb, 0.2) != 0u); // not the body's segment
   // without sub-parts, and on a shape without features, the segment stays whole
   BOOST_TEST(number_of_segments(cut_sub_parts_of_whole(shape, 0.0)) == 1u);
   BOOST_TEST(number_of_segments(cut_sub_parts_of_whole(ms::make_icosphere(4), 1.0 / 3.0)) == 1u);
