@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <time.h> // clock_gettime (POSIX)
 #include <cmath>
 #include <limits>
 #include <map>
@@ -104,18 +105,32 @@ class Phase_clock
 {
 public:
   explicit Phase_clock(Phase_time& total)
-    : total_(total), wall_start_(std::chrono::steady_clock::now()), cpu_start_(std::clock())
+    : total_(total), wall_start_(std::chrono::steady_clock::now()), cpu_start_(cpu_seconds())
   {}
   ~Phase_clock()
   {
     total_.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-    total_.cpu += double(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
+    total_.cpu += cpu_seconds() - cpu_start_;
+  }
+
+  // The calling thread's processor time where POSIX offers it: the phases run on one thread,
+  // and a process clock would also count the other threads of a program that segments
+  // several meshes at once (psb_benchmark --jobs).
+  static double cpu_seconds()
+  {
+#ifdef CLOCK_THREAD_CPUTIME_ID
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+#else
+    return double(std::clock()) / CLOCKS_PER_SEC;
+#endif
   }
 
 private:
   Phase_time& total_;
   std::chrono::steady_clock::time_point wall_start_;
-  std::clock_t cpu_start_;
+  double cpu_start_;
 };
 
 // Face rings spanning `width` times the square root of the surface area, in mean edge
