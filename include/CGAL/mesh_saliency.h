@@ -28,7 +28,7 @@ namespace internal {
 
 template <class Tag, class NamedParameters, class TriangleMesh, class VertexIndexMap>
 void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm, VertexIndexMap vim,
-                               const std::vector<double>& values)
+                               const Array<double>& values)
 {
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value)
   {

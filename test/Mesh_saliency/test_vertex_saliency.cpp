@@ -10,6 +10,7 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <cmath>
 #include <map>
 
 using namespace test_meshes;
@@ -23,7 +24,7 @@ struct Result
 };
 
 // Runs vertex_saliency_values with all optional outputs; values indexed by vertex creation order.
-template <class Mesh, class NP = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Mesh, class NP = CGAL::parameters::Default_named_parameters>
 Result saliency_of(const Mesh& mesh, const NP& np = NP())
 {
   using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
@@ -32,7 +33,7 @@ Result saliency_of(const Mesh& mesh, const NP& np = NP())
   const auto all = msp::vertex_protrusion_map(boost::make_assoc_property_map(pd),
                    msp::vertex_boundary_strength_map(boost::make_assoc_property_map(bs),
                    msp::vertex_relative_size_map(boost::make_assoc_property_map(rs), np)));
-  ms::vertex_saliency_values(mesh, sm, all);
+  ms::vertex_saliency_values<ConcurrencyTag>(mesh, sm, all);
   Result r;
   for(auto v : vertices(mesh))
   {
@@ -272,6 +273,49 @@ BOOST_AUTO_TEST_CASE(parallel_mesh_copy_equals_sequential_one)
 {
   check_parallel_copy_equals_sequential_one<Surface_mesh>();
   check_parallel_copy_equals_sequential_one<Polyhedron>();
+}
+
+// The factors too, on both mesh types, with 1 and 3 rings (the rings' workspaces are per thread).
+template <class Mesh>
+void check_parallel_factors_equal_sequential_ones()
+{
+  const auto mesh = to_mesh<Mesh>(ms::make_default_shape());
+  for(int rings : {1, 3})
+  {
+    const Result sequential = saliency_of<CGAL::Sequential_tag>(mesh, msp::number_of_rings(rings));
+    const Result parallel = saliency_of<CGAL::Parallel_if_available_tag>(mesh, msp::number_of_rings(rings));
+    BOOST_TEST((parallel.saliency == sequential.saliency));
+    BOOST_TEST((parallel.protrusion == sequential.protrusion));
+    BOOST_TEST((parallel.boundary == sequential.boundary));
+    BOOST_TEST((parallel.size == sequential.size));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(parallel_factors_equal_sequential_ones)
+{
+  check_parallel_factors_equal_sequential_ones<Surface_mesh>();
+  check_parallel_factors_equal_sequential_ones<Polyhedron>();
+}
+
+// The parallel check of the coordinates names the first bad vertex, as the sequential one does.
+BOOST_AUTO_TEST_CASE(parallel_mesh_copy_names_the_first_non_finite_vertex)
+{
+  Surface_mesh mesh = to_mesh<Surface_mesh>(ms::make_default_shape());
+  mesh.point(Surface_mesh::Vertex_index(9000)) = Kernel::Point_3(0, std::nan(""), 0);
+  mesh.point(Surface_mesh::Vertex_index(5000)) = Kernel::Point_3(0, 0, HUGE_VAL);
+  for(bool parallel : {false, true})
+  {
+    try
+    {
+      msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test", parallel);
+      BOOST_ERROR("no exception for a non-finite coordinate");
+    }
+    catch(const std::invalid_argument& e)
+    {
+      BOOST_TEST(std::string(e.what()).find("vertex 5000 has a coordinate that is not a finite number") !=
+                 std::string::npos);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(parallel_mesh_copy_reports_bad_input_like_the_sequential_one)

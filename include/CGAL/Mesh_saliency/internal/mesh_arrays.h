@@ -23,7 +23,10 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -43,6 +46,40 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
 inline double squared_distance(const Vec3& a, const Vec3& b) { const Vec3 d = a - b; return dot(d, d); }
 inline double distance(const Vec3& a, const Vec3& b) { return std::sqrt(squared_distance(a, b)); }
 
+// The allocator of Array: like std::allocator, but resize() default-initialises the new
+// elements, which for the numbers and std::arrays stored here means it leaves them unwritten.
+// With std::vector's value-initialisation, every array of the mesh copy was first zeroed by
+// the calling thread, then overwritten by the fill loops; the zeroing cost a pass over memory
+// and, on fresh memory, all the page faults (several ns per byte on some virtual machines),
+// on one thread. Now the fill loops, run on TBB's threads, are the first to touch the memory.
+// Every element of an Array must therefore be written before it is read.
+template <class T>
+struct Default_init_allocator : std::allocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = Default_init_allocator<U>;
+  };
+  Default_init_allocator() = default;
+  template <class U>
+  Default_init_allocator(const Default_init_allocator<U>&) noexcept
+  {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new(static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new(static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+template <class T>
+using Array = std::vector<T, Default_init_allocator<T>>;
+
 // 32-bit indices: half the memory traffic of std::size_t, for meshes of up to 4 billion elements.
 using Index = std::uint32_t;
 constexpr Index no_index = (std::numeric_limits<Index>::max)();
@@ -50,8 +87,8 @@ constexpr Index no_index = (std::numeric_limits<Index>::max)();
 // Compressed rows: the items of row i are items[offsets[i]] .. items[offsets[i+1]-1].
 struct Compressed_rows
 {
-  std::vector<Index> offsets;
-  std::vector<Index> items;
+  Array<Index> offsets;
+  Array<Index> items;
 
   std::size_t begin(std::size_t i) const { return offsets[i]; }
   std::size_t end(std::size_t i) const { return offsets[i + 1]; }
@@ -66,14 +103,14 @@ struct Mesh_arrays
 {
   std::size_t number_of_vertices = 0;
   std::size_t number_of_faces = 0;
-  std::vector<Vec3> points;
-  std::vector<std::array<Index, 3>> face_vertices;
+  Array<Vec3> points;
+  Array<std::array<Index, 3>> face_vertices;
   // face_neighbors[f][j]: the face across the edge (face_vertices[f][j], face_vertices[f][(j+1)%3]),
   // no_index on a border edge.
-  std::vector<std::array<Index, 3>> face_neighbors;
-  std::vector<Vec3> face_normals;   // unit length, or zero for a degenerate face
-  std::vector<Vec3> vertex_normals; // unit length, or zero for an isolated vertex
-  std::vector<double> face_areas;
+  Array<std::array<Index, 3>> face_neighbors;
+  Array<Vec3> face_normals;   // unit length, or zero for a degenerate face
+  Array<Vec3> vertex_normals; // unit length, or zero for an isolated vertex
+  Array<double> face_areas;
   double total_area = 0;
   Compressed_rows vertex_neighbors; // adjacent vertices, in the order of the halfedges around the vertex
   Compressed_rows vertex_faces;     // incident faces
@@ -151,34 +188,49 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   const auto vertex_at = descriptors_by_index(vertices(tm), vim, m.number_of_vertices, "vertex", function_name);
   const auto face_at = descriptors_by_index(faces(tm), fim, m.number_of_faces, "face", function_name);
 
+  // The points, checked in the same pass: the largest absolute coordinate of a vertex with faces
+  // (a maximum, which does not depend on the blocks), and whether a coordinate is not finite.
   m.points.resize(m.number_of_vertices);
+  std::atomic<double> magnitude{0};
+  std::atomic<bool> has_non_finite{false};
   for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+    double block_magnitude = 0;
     for(std::size_t i = first; i < last; ++i)
     {
       const auto& p = get(vpm, vertex_at[i]);
-      m.points[i] = Vec3{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      const Vec3 q{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      m.points[i] = q;
+      if(!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
+        has_non_finite = true;
+      else if(halfedge(vertex_at[i], tm) != null_halfedge)
+        block_magnitude = (std::max)({block_magnitude, std::fabs(q[0]), std::fabs(q[1]), std::fabs(q[2])});
+    }
+    double seen = magnitude.load();
+    while(block_magnitude > seen && !magnitude.compare_exchange_weak(seen, block_magnitude))
+    {
     }
   });
-  double magnitude = 0; // largest absolute coordinate of a vertex with faces
-  for(std::size_t i = 0; i < m.number_of_vertices; ++i)
-  {
-    const Vec3& q = m.points[i];
-    if(!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
-      throw std::invalid_argument(std::string(function_name) + ": vertex " + std::to_string(i) +
-                                  " has a coordinate that is not a finite number");
-    if(halfedge(vertex_at[i], tm) != null_halfedge)
-      magnitude = (std::max)({magnitude, std::fabs(q[0]), std::fabs(q[1]), std::fabs(q[2])});
-  }
+  if(has_non_finite) // the message names the first such vertex, whichever block saw one
+    for(std::size_t i = 0; i < m.number_of_vertices; ++i)
+    {
+      const Vec3& q = m.points[i];
+      if(!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
+        throw std::invalid_argument(std::string(function_name) + ": vertex " + std::to_string(i) +
+                                    " has a coordinate that is not a finite number");
+    }
   // Every result is scale-invariant, but cross products (areas, normals) overflow beyond about
   // 1e154 and underflow below 1e-162. Far from that, points are scaled by a power of two, which
   // is exact: the results are those of the same mesh at unit size. Otherwise nothing changes.
-  const bool rescale = magnitude > 0 && (magnitude > std::ldexp(1.0, 256) || magnitude < std::ldexp(1.0, -256));
+  const double largest = magnitude;
+  const bool rescale = largest > 0 && (largest > std::ldexp(1.0, 256) || largest < std::ldexp(1.0, -256));
   if(rescale)
   {
     int exponent = 0;
-    std::frexp(magnitude, &exponent);
-    for(Vec3& q : m.points)
-      q = std::ldexp(1.0, -exponent) * q;
+    std::frexp(largest, &exponent);
+    for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+      for(std::size_t i = first; i < last; ++i)
+        m.points[i] = std::ldexp(1.0, -exponent) * m.points[i];
+    });
   }
 
   m.face_vertices.resize(m.number_of_faces);
@@ -233,20 +285,23 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
 
   // Rows of vertex neighbours and incident faces: counted, summed up, then filled, each vertex
   // on its own.
-  m.vertex_neighbors.offsets.assign(m.number_of_vertices + 1, 0);
-  m.vertex_faces.offsets.assign(m.number_of_vertices + 1, 0);
+  m.vertex_neighbors.offsets.resize(m.number_of_vertices + 1);
+  m.vertex_faces.offsets.resize(m.number_of_vertices + 1);
+  m.vertex_neighbors.offsets[0] = m.vertex_faces.offsets[0] = 0;
   for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
     for(std::size_t vi = first; vi < last; ++vi)
     {
+      Index neighbors = 0, faces = 0;
       const halfedge_descriptor start = halfedge(vertex_at[vi], tm);
-      if(start == null_halfedge)
-        continue;
-      for(auto h : halfedges_around_target(start, tm))
-      {
-        ++m.vertex_neighbors.offsets[vi + 1];
-        if(!is_border(h, tm))
-          ++m.vertex_faces.offsets[vi + 1];
-      }
+      if(start != null_halfedge)
+        for(auto h : halfedges_around_target(start, tm))
+        {
+          ++neighbors;
+          if(!is_border(h, tm))
+            ++faces;
+        }
+      m.vertex_neighbors.offsets[vi + 1] = neighbors;
+      m.vertex_faces.offsets[vi + 1] = faces;
     }
   });
   for(std::size_t i = 0; i < m.number_of_vertices; ++i)
@@ -273,17 +328,21 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   });
 
   // Area-weighted vertex normals, from the face normals above: degenerate faces add nothing.
-  // Sequential: the faces of a vertex are summed in increasing index order.
-  m.vertex_normals.assign(m.number_of_vertices, Vec3{0, 0, 0});
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
-    for(Index v : m.face_vertices[f])
-      m.vertex_normals[v] = m.vertex_normals[v] + m.face_areas[f] * m.face_normals[f];
+  // Each vertex sums its own row of incident faces, in the row's order, so the sums are the same
+  // in parallel. (A scatter over the faces would be sequential; at a non-manifold vertex, the
+  // row holds what the halfedge circulation reaches, as for the rings.)
+  m.vertex_normals.resize(m.number_of_vertices);
   for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
     {
-      Vec3& n = m.vertex_normals[v];
+      Vec3 n{0, 0, 0};
+      for(std::size_t j = m.vertex_faces.begin(v); j < m.vertex_faces.end(v); ++j)
+      {
+        const Index f = m.vertex_faces.items[j];
+        n = n + m.face_areas[f] * m.face_normals[f];
+      }
       const double len = std::sqrt(dot(n, n));
-      n = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
+      m.vertex_normals[v] = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
     }
   });
   return m;

@@ -9,13 +9,12 @@
 
 #include <CGAL/use.h>
 
-#include <algorithm>
 #include <cstddef>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/blocked_range.h>
+#  include <tbb/enumerable_thread_specific.h>
 #  include <tbb/parallel_for.h>
-#  include <tbb/task_arena.h>
 #endif
 
 namespace CGAL {
@@ -28,36 +27,46 @@ constexpr std::size_t minimum_parallel_size = 4096;
 // Calls body(first, last) on blocks covering [0, n): from TBB's threads if `parallel` (and
 // TBB is linked and n is large enough), else once on the whole range. The body must only
 // write to the elements of its block, so that the result does not depend on the blocks.
-// `blocks_per_thread` > 0 asks for that many equal blocks per thread instead of TBB's own
-// partition, for a body with a costly set-up per call (scratch space of the mesh's size).
 template <class Body>
-void for_each_block(std::size_t n, bool parallel, const Body& body, std::size_t blocks_per_thread = 0)
+void for_each_block(std::size_t n, bool parallel, const Body& body)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if(parallel && n >= minimum_parallel_size)
   {
-    if(blocks_per_thread == 0)
-    {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
-                        [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
-      return;
-    }
-    const std::size_t blocks =
-        blocks_per_thread * std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
-    const std::size_t block_size = (n + blocks - 1) / blocks;
-    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
-      const std::size_t first = b * block_size, last = (std::min)(n, first + block_size);
-      if(first < last)
-        body(first, last);
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
     return;
   }
 #else
   CGAL_USE(parallel);
-  CGAL_USE(blocks_per_thread);
 #endif
   if(n > 0)
     body(std::size_t(0), n);
+}
+
+// As for_each_block(), for a body that needs scratch space too costly to set up per block
+// (of the mesh's size): body(workspace, first, last), with one workspace per thread, made by
+// make_workspace() on the thread that uses it (so that its memory is first touched there).
+// The blocks are TBB's adaptive ones, small enough to balance the load between the threads:
+// with a few fixed blocks per thread, the thread that finishes first waited for the other.
+template <class MakeWorkspace, class Body>
+void for_each_block_with_workspace(std::size_t n, bool parallel, const MakeWorkspace& make_workspace, const Body& body)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel && n >= minimum_parallel_size)
+  {
+    tbb::enumerable_thread_specific<decltype(make_workspace())> workspaces(make_workspace);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+      body(workspaces.local(), r.begin(), r.end());
+    });
+    return;
+  }
+#endif
+  if(n > 0)
+  {
+    auto workspace = make_workspace();
+    body(workspace, std::size_t(0), n);
+  }
 }
 
 } // namespace internal

@@ -82,7 +82,7 @@ class K_ring
 {
 public:
   explicit K_ring(const Mesh_arrays& mesh)
-    : mesh_(mesh), visited_vertices_(mesh.number_of_vertices), ring_faces_(mesh.number_of_faces)
+    : mesh_(&mesh), visited_vertices_(mesh.number_of_vertices), ring_faces_(mesh.number_of_faces)
   {}
 
   void collect(std::size_t v, unsigned k)
@@ -104,17 +104,17 @@ public:
       {
         const Index u = vertices_[i];
         // a manifold vertex has as many faces as neighbours unless it lies on a border
-        if(mesh_.vertex_neighbors.size(u) != mesh_.vertex_faces.size(u))
+        if(mesh_->vertex_neighbors.size(u) != mesh_->vertex_faces.size(u))
           touches_border_ = true;
-        for(std::size_t j = mesh_.vertex_neighbors.begin(u); j < mesh_.vertex_neighbors.end(u); ++j)
+        for(std::size_t j = mesh_->vertex_neighbors.begin(u); j < mesh_->vertex_neighbors.end(u); ++j)
         {
-          const Index w = mesh_.vertex_neighbors.items[j];
+          const Index w = mesh_->vertex_neighbors.items[j];
           if(visited_vertices_.insert(w))
             vertices_.push_back(w);
         }
-        for(std::size_t j = mesh_.vertex_faces.begin(u); j < mesh_.vertex_faces.end(u); ++j)
+        for(std::size_t j = mesh_->vertex_faces.begin(u); j < mesh_->vertex_faces.end(u); ++j)
         {
-          const Index f = mesh_.vertex_faces.items[j];
+          const Index f = mesh_->vertex_faces.items[j];
           if(ring_faces_.insert(f))
             faces_.push_back(f);
         }
@@ -136,10 +136,10 @@ public:
   bool contains_face(std::size_t f) const { return ring_faces_.contains(f); }
   // Whether a vertex at distance < k lies on a border of the mesh (the ring is cut open).
   bool touches_border() const { return touches_border_; }
-  const Mesh_arrays& mesh() const { return mesh_; }
+  const Mesh_arrays& mesh() const { return *mesh_; }
 
 private:
-  const Mesh_arrays& mesh_;
+  const Mesh_arrays* mesh_; // a pointer, so that a K_ring can be move-assigned
   Stamped_set visited_vertices_;
   Stamped_set ring_faces_;
   std::vector<Index> vertices_;          // in BFS order, crown after crown

@@ -19,6 +19,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -73,11 +74,12 @@ Saliency_settings saliency_settings(const NamedParameters& np, const char* funct
   return s;
 }
 
-// The three factors of every vertex, raw (before normalisation over the mesh).
+// The three factors of every vertex, raw (before normalisation over the mesh). Arrays (see
+// mesh_arrays.h): compute_vertex_factors() writes every element, on TBB's threads.
 struct Vertex_factors
 {
-  std::vector<double> protrusion, boundary_strength, relative_size;
-  std::vector<char> has_ring; // false for an isolated vertex
+  Array<double> protrusion, boundary_strength, relative_size;
+  Array<char> has_ring; // false for an isolated vertex
 };
 
 // +1 if the mesh's faces are oriented outwards (positive signed volume), -1 otherwise.
@@ -90,9 +92,12 @@ inline double outward_orientation(const Mesh_arrays& mesh)
 }
 
 inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings, double orientation,
-                                   std::size_t first, std::size_t last, Vertex_factors& out)
+                                   K_ring& workspace, std::size_t first, std::size_t last, Vertex_factors& out)
 {
-  K_ring ring(mesh);
+  // The loop works on a local K_ring, moved in from the thread's workspace and back: the
+  // compiler then keeps its members (epoch, array pointers) in registers, which it could not
+  // through a reference, as any store of an index might alias them (6% more instructions).
+  K_ring ring = std::move(workspace);
   const double inverse_total_area = mesh.total_area > 0 ? 1.0 / mesh.total_area : 0.0;
   for(std::size_t v = first; v < last; ++v)
   {
@@ -112,13 +117,14 @@ inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_setti
       area += mesh.face_areas[f];
     out.relative_size[v] = area * inverse_total_area;
   }
+  workspace = std::move(ring);
 }
 
 // Min-max normalisation to [0, 1] over the vertices that have a ring (the others get 0),
 // with a floor on the range: plain min-max would stretch the sampling noise of a shape
 // without features (a sphere) over [0, 1]; with the floor, variations smaller than it stay
 // small. A factor that is constant over the mesh normalises to 0 everywhere.
-inline void normalize_min_max(std::vector<double>& values, const std::vector<char>& has_ring, double range_floor,
+inline void normalize_min_max(Array<double>& values, const Array<char>& has_ring, double range_floor,
                               bool parallel = false)
 {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -146,12 +152,11 @@ inline void compute_all_vertex_factors(const Mesh_arrays& mesh, const Saliency_s
   factors.relative_size.resize(n);
   factors.has_ring.resize(n);
   const double orientation = outward_orientation(mesh);
-  // Each call sets up ring scratch space of the mesh's size (K_ring), so blocks are few: two
-  // per thread rather than TBB's fine partition.
-  for_each_block(
-      n, parallel,
-      [&](std::size_t first, std::size_t last) { compute_vertex_factors(mesh, settings, orientation, first, last, factors); },
-      2);
+  for_each_block_with_workspace(
+      n, parallel, [&mesh] { return K_ring(mesh); },
+      [&](K_ring& ring, std::size_t first, std::size_t last) {
+        compute_vertex_factors(mesh, settings, orientation, ring, first, last, factors);
+      });
 }
 
 // Computes the normalised factors and the saliency of every vertex, indexed as in `mesh`.
