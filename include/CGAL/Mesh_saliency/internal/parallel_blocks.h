@@ -47,8 +47,8 @@ void for_each_block(std::size_t n, bool parallel, const Body& body)
 // As for_each_block(), for a body that needs scratch space too costly to set up per block
 // (of the mesh's size): body(workspace, first, last), with one workspace per thread, made by
 // make_workspace() on the thread that uses it (so that its memory is first touched there).
-// The blocks are TBB's adaptive ones, small enough to balance the load between the threads:
-// with a few fixed blocks per thread, the thread that finishes first waited for the other.
+// The blocks are TBB's adaptive ones, which balance the load between the threads; a few fixed
+// blocks per thread cannot, when the vertices of one block cost more than those of another.
 template <class MakeWorkspace, class Body>
 void for_each_block_with_workspace(std::size_t n, bool parallel, const MakeWorkspace& make_workspace, const Body& body)
 {
