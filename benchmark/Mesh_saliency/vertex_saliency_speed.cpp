@@ -1,8 +1,11 @@
 // Speed of vertex_saliency_values(), in ns per vertex, on generated meshes of growing size
 // (or on a given mesh, Loop-subdivided), with CGAL's compute_vertex_normals() on the same
 // mesh in the same run as the baseline ("ratio" = saliency time / normals time), and the
-// speed-up of CGAL::Parallel_if_available_tag over the sequential run.
-//   vertex_saliency_speed [--max-level L] [--rings k] [--warm] [mesh.off [subdivisions]]
+// speed-up of CGAL::Parallel_if_available_tag over the sequential run. --phases adds, per mesh,
+// the sequential and parallel times of the call's phases: the mesh copy (make_mesh_arrays),
+// the factors (rings and the three factors of every vertex), the rest (normalisation,
+// combination, writing the map), each the best of several runs.
+//   vertex_saliency_speed [--max-level L] [--rings k] [--warm] [--phases] [mesh.off [subdivisions]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -17,6 +20,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <vector>
 #include <iomanip>
 #include <iostream>
@@ -63,6 +67,41 @@ void measure(const std::string& name, const Mesh& mesh, int rings)
             << 1e9 * t_parallel / nv << std::setprecision(2) << std::setw(10) << t_saliency / t_parallel << "\n";
 }
 
+// The phases of vertex_saliency_values(), sequential and parallel: milliseconds and speed-up.
+// The sequential and the parallel runs alternate, so that both see the same machine (this
+// virtual machine's speed drifts by tens of percent within a minute).
+void measure_phases(const Mesh& mesh, int rings)
+{
+  namespace msi = CGAL::Mesh_saliency::internal;
+  const int repetitions = num_vertices(mesh) > 200000 ? 3 : 7;
+  auto saliency = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+  const auto np = msp::number_of_rings(rings);
+  const msi::Saliency_settings settings = msi::saliency_settings(np, "vertex_saliency_speed");
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, np, "vertex_saliency_speed", false);
+  const std::function<void(bool)> phases[3] = {
+      [&](bool parallel) { msi::make_mesh_arrays(mesh, np, "vertex_saliency_speed", parallel); },
+      [&](bool parallel) {
+        msi::Vertex_factors factors;
+        msi::compute_all_vertex_factors(arrays, settings, factors, parallel);
+      },
+      [&](bool parallel) {
+        if(parallel) ms::vertex_saliency_values<CGAL::Parallel_if_available_tag>(mesh, saliency, np);
+        else ms::vertex_saliency_values<CGAL::Sequential_tag>(mesh, saliency, np);
+      }};
+  const char* names[3] = {"copy", "factors", "whole"};
+  std::cout << "    phases (ms, sequential / parallel / speed-up, best of " << repetitions << "):";
+  for(int phase = 0; phase < 3; ++phase)
+  {
+    double best[2] = {1e300, 1e300};
+    for(int i = 0; i < repetitions; ++i)
+      for(int parallel = 0; parallel < 2; ++parallel)
+        best[parallel] = std::min(best[parallel], best_seconds([&] { phases[phase](parallel != 0); }, 1));
+    std::cout << "  " << names[phase] << " " << std::fixed << std::setprecision(2) << 1e3 * best[0] << " / "
+              << 1e3 * best[1] << " / " << best[0] / best[1];
+  }
+  std::cout << "\n";
+}
+
 // Cost of touching fresh memory on this machine, in ns per byte: on virtual machines a
 // page fault can cost microseconds, which then dominates any algorithm that allocates.
 double first_touch_ns_per_byte()
@@ -76,7 +115,7 @@ double first_touch_ns_per_byte()
 
 int main(int argc, char* argv[])
 {
-  bool warm = false;
+  bool warm = false, phases = false;
   int max_level = 8, rings = 3;
   std::string file;
   int subdivisions = 0;
@@ -86,6 +125,7 @@ int main(int argc, char* argv[])
     if(a == "--max-level" && i + 1 < argc) max_level = std::atoi(argv[++i]);
     else if(a == "--rings" && i + 1 < argc) rings = std::atoi(argv[++i]);
     else if(a == "--warm") warm = true;
+    else if(a == "--phases") phases = true;
     else if(file.empty()) file = a;
     else subdivisions = std::atoi(argv[i]);
   }
@@ -113,6 +153,7 @@ int main(int argc, char* argv[])
     {
       if(s > 0) CGAL::Subdivision_method_3::Loop_subdivision(mesh);
       measure(file + " loop^" + std::to_string(s), mesh, rings);
+      if(phases) measure_phases(mesh, rings);
     }
     return EXIT_SUCCESS;
   }
@@ -123,6 +164,7 @@ int main(int argc, char* argv[])
     Mesh mesh;
     ms::copy_to_mesh(ms::make_limbed_sphere(unsigned(level), limbs), mesh);
     measure("limbed sphere level " + std::to_string(level), mesh, rings);
+    if(phases) measure_phases(mesh, rings);
   }
   return EXIT_SUCCESS;
 }
