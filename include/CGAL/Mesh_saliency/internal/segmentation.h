@@ -191,31 +191,15 @@ public:
     return grown;
   }
 
-  // The cut with every band pass, for a part of the main loop.
+  // `inner_depth`: see Graph_cut_settings::inner_terminal_fraction.
   template <class Available>
-  std::vector<Index> smooth(const std::vector<Index>& grown, const Available& available)
-  {
-    return smooth(grown, available, 1.0, band_passes_);
-  }
-
-  // The cut of a sub-part: one band (a sub-part is small, and needs no more room than that),
-  // with `inner_depth` as Graph_cut_settings::inner_terminal_fraction.
-  template <class Available>
-  std::vector<Index> smooth_sub_part(const std::vector<Index>& grown, const Available& available, double inner_depth)
-  {
-    return smooth(grown, available, inner_depth, 1);
-  }
-
-private:
-  template <class Available>
-  std::vector<Index> smooth(const std::vector<Index>& grown, const Available& available, double inner_depth,
-                            unsigned passes)
+  std::vector<Index> smooth(const std::vector<Index>& grown, const Available& available, double inner_depth = 1.0)
   {
     Phase_clock clock(time_.boundary_smoothing);
     cut_.inner_terminal_fraction = inner_depth;
     for(Index f : grown) in_part_[f] = 1;
     std::vector<Index> smoothed = smooth_part_boundary(mesh_, graph_, workspace_, grown, in_part_, available, cut_);
-    for(unsigned pass = 1; pass < passes && !smoothed.empty(); ++pass)
+    for(unsigned pass = 1; pass < band_passes_ && !smoothed.empty(); ++pass)
     {
       std::vector<Index> moved = smooth_part_boundary(mesh_, graph_, workspace_, smoothed, in_part_, available, cut_);
       const bool stayed = moved.size() == smoothed.size();
@@ -227,6 +211,7 @@ private:
     return smoothed;
   }
 
+private:
   const Mesh_arrays& mesh_;
   const Dual_graph& graph_;
   Segmentation_timings& time_;
@@ -292,7 +277,7 @@ inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& sa
         retire(grown);
         continue;
       }
-      std::vector<Index> smoothed = cutter.smooth_sub_part(grown, in_segment, settings.sub_part_inner_depth);
+      std::vector<Index> smoothed = cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
       const double area = area_of(mesh, smoothed);
       if(smoothed.empty() || area > largest || area < sliver_area)
       {
