@@ -61,6 +61,8 @@ void for_each_block_with_workspace(std::size_t n, bool parallel, const MakeWorks
     });
     return;
   }
+#else
+  CGAL_USE(parallel);
 #endif
   if(n > 0)
   {
