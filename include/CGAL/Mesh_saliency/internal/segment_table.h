@@ -57,6 +57,7 @@ public:
   }
 
   // Splits every segment into its edge-connected pieces; the largest piece keeps the id.
+  // (Walks each segment's own faces: face_components() would walk the whole mesh per segment.)
   void split_disconnected(const Dual_graph& graph, Face_workspace& workspace)
   {
     const std::size_t existing = faces_.size();
@@ -80,7 +81,7 @@ public:
       }
       if(pieces.size() < 2)
         continue;
-      std::sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+      std::stable_sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
       for(std::size_t i = 1; i < pieces.size(); ++i)
         split_off(s, std::move(pieces[i]));
       prune(s);

@@ -158,6 +158,22 @@ inline double area_of(const Mesh_arrays& mesh, const std::vector<Index>& faces)
   return sum;
 }
 
+// Whether vertex v has faces and all of them are `member`s: a seed inside a region.
+template <class Member>
+bool all_faces_around(const Mesh_arrays& mesh, Index v, const Member& member)
+{
+  for(std::size_t j = mesh.vertex_faces.begin(v); j < mesh.vertex_faces.end(v); ++j)
+    if(!member(mesh.vertex_faces.items[j])) return false;
+  return mesh.vertex_faces.size(v) > 0;
+}
+
+// Sets flag[v] for every vertex of the faces: those vertices seed no more.
+inline void flag_vertices(const Mesh_arrays& mesh, const std::vector<Index>& faces, std::vector<char>& flag)
+{
+  for(Index f : faces)
+    for(Index v : mesh.face_vertices[f]) flag[v] = 1;
+}
+
 // The two steps of one iteration of the segmentation, on the faces that `available` allows:
 // saliency-optimised region growing from a seed vertex, then the minimum cut of the grown
 // part's boundary. A fuzzy region deeper than `maximum_band_depth` rings is not cut at once
@@ -237,7 +253,7 @@ private:
 // (Measured on the development split, 1 - RI without a target / by model: 0.130 / 0.131
 // without sub-parts; 0.117 / 0.114 with them and the deepest ring as terminal; 0.114 / 0.110
 // with half the depth. The fraction and the growth size have a plateau at 0.25-0.35 and
-// 0.3-0.6 of PR_min.)
+// 0.4-0.6 of PR_min.)
 inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& saliency,
                           const std::vector<Index>& features, const Segmentation_settings& settings,
                           double sliver_area, Part_cutter& cutter, Segment_table& segments,
@@ -250,23 +266,14 @@ inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& sa
   std::vector<Index> seeds = features;
   std::stable_sort(seeds.begin(), seeds.end(), [&](Index u, Index v) { return saliency[u] > saliency[v]; });
   std::vector<char> tried(mesh.number_of_vertices, 0);
-  const auto retire = [&](const std::vector<Index>& faces) {
-    for(Index f : faces)
-      for(Index v : mesh.face_vertices[f]) tried[v] = 1;
-  };
   const std::size_t existing = segments.size();
   for(std::size_t s = 0; s < existing; ++s)
   {
     const auto in_segment = [&](Index f) { return segment_of[f] == Index(s); };
-    const auto inside = [&](Index v) {
-      for(std::size_t j = mesh.vertex_faces.begin(v); j < mesh.vertex_faces.end(v); ++j)
-        if(!in_segment(mesh.vertex_faces.items[j])) return false;
-      return mesh.vertex_faces.size(v) > 0;
-    };
     bool split = false;
     for(Index seed : seeds)
     {
-      if(tried[seed] || !inside(seed))
+      if(tried[seed] || !all_faces_around(mesh, seed, in_segment))
         continue;
       tried[seed] = 1;
       const double largest = settings.sub_part_fraction * segments.area(s);
@@ -274,17 +281,17 @@ inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& sa
       const std::vector<Index> grown = cutter.grow(seed, in_segment, growth);
       if(grown.empty() || area_of(mesh, grown) > largest)
       {
-        retire(grown);
+        flag_vertices(mesh, grown, tried);
         continue;
       }
       std::vector<Index> smoothed = cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
       const double area = area_of(mesh, smoothed);
       if(smoothed.empty() || area > largest || area < sliver_area)
       {
-        retire(grown);
+        flag_vertices(mesh, grown, tried);
         continue;
       }
-      retire(smoothed);
+      flag_vertices(mesh, smoothed, tried);
       segments.split_off(s, std::move(smoothed));
       split = true;
     }
@@ -334,11 +341,7 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
   }
   std::size_t remaining_faces = n;
   auto available = [&](Index f) { return segment_of[f] == no_index; };
-  auto vertex_is_free = [&](Index v) {
-    for(std::size_t j = mesh.vertex_faces.begin(v); j < mesh.vertex_faces.end(v); ++j)
-      if(!available(mesh.vertex_faces.items[j])) return false;
-    return mesh.vertex_faces.size(v) > 0;
-  };
+  auto vertex_is_free = [&](Index v) { return all_faces_around(mesh, v, available); };
 
   const std::size_t budget = (settings.number_of_segments > 0 ? settings.number_of_segments
                                                               : settings.maximum_number_of_segments);
@@ -392,8 +395,7 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
       // Any vertex this growth reached would seed the same body again: none seeds any more.
       // (On a development-split octopus the body otherwise took the remaining 56 iterations,
       // and the method was only 6 times faster than SDF there.)
-      for(Index f : grown)
-        for(Index v : mesh.face_vertices[f]) used[v] = 1;
+      flag_vertices(mesh, grown, used);
       continue;
     }
     for(Index f : smoothed)
