@@ -8,6 +8,7 @@
 // benchmark/README.md for the sub-commands and the measured tables.
 
 #include "psb_dataset.h"
+#include "psb_folds.h"
 #include "psb_methods.h"
 #include "psb_report.h"
 #include "psb_timing.h"
@@ -46,12 +47,16 @@ const char* const usage_text =
   "  psb_benchmark run --data DIR [--ids 1-5,21,...] [--methods saliency,sdf,sdf-k,none]\n"
   "                    [--jobs N] [--out DIR] [--set NAME=VALUE,...]\n"
   "  psb_benchmark human --data DIR [--ids ...] [--jobs N] [--out DIR]\n"
+  "  psb_benchmark folds --data DIR [--ids ...] [--methods saliency,saliency-k]\n"
+  "                      [--candidates 'SET;SET;...'] [--metric ri] [--jobs N] [--out DIR]\n"
+  "                      [--set NAME=VALUE,...]\n"
   "\n"
   "DIR is the benchmark's data/ folder: off/N.off, seg/N/N_k.seg or seg/Benchmark/N/N_k.seg,\n"
   "nseg_by_model.txt. A method name with -k (run only) gets the number of segments of\n"
   "nseg_by_model.txt. --set changes settings of the saliency method (names as the named\n"
   "parameters, e.g. saliency_threshold=0.4,number_of_rings=4; paper_variant=1 for the paper's\n"
-  "pipeline). Exit status: 0 done, 1 error, 2 bad command line.\n";
+  "pipeline). folds runs every candidate (a --set list; 'defaults' for none) and, for each of\n"
+  "the five folds, scores on the fold the candidate best on the other four. Exit status: 0 done, 1 error, 2 bad command line.\n";
 
 struct Usage_error : std::runtime_error
 {
@@ -656,6 +661,13 @@ int run(const Arguments& args, const std::string& command)
   return 0;
 }
 
+// The human-vs-human scores of every model (the `human` sub-command's per-model row).
+std::vector<Model_result> human_results(const psb::Dataset& data, const std::vector<int>& models, std::size_t jobs)
+{
+  return for_each_model(models, jobs, [&](int model, Model_result& r) { human_model(data, model, r); },
+                        [](std::size_t, const std::vector<Model_result>&) {});
+}
+
 int human(const Arguments& args, const std::string& command)
 {
   if(!args.positional().empty())
@@ -667,9 +679,7 @@ int human(const Arguments& args, const std::string& command)
   const std::vector<int> models = selected_models(data, args);
 
   const double wall0 = psb::wall_seconds();
-  const std::vector<Model_result> results =
-    for_each_model(models, jobs, [&](int model, Model_result& r) { human_model(data, model, r); },
-                   [](std::size_t, const std::vector<Model_result>&) {});
+  const std::vector<Model_result> results = human_results(data, models, jobs);
   const double wall = psb::wall_seconds() - wall0;
 
   std::vector<std::string> categories;
@@ -723,6 +733,219 @@ int human(const Arguments& args, const std::string& command)
   return 0;
 }
 
+// ---------------------------------------------------------------- folds
+
+std::vector<std::string> split_candidates(const std::string& text)
+{
+  std::vector<std::string> result;
+  std::size_t start = 0;
+  while(start <= text.size())
+  {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    result.push_back(item == "defaults" ? std::string() : item);
+    start = end + 1;
+  }
+  return result;
+}
+
+int metric_by_key(const std::string& key)
+{
+  for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+    if(key == psb::metric_key(m))
+      return m;
+  throw Usage_error("unknown metric '" + key + "' (known: hd, rm, rf, ri, ri_benchmark, gce, lce, gce_faces, lce_faces)");
+}
+
+int folds(const Arguments& args, const std::string& command)
+{
+  if(!args.positional().empty())
+    throw Usage_error("folds takes no positional argument");
+  if(!args.has("--data"))
+    throw Usage_error("folds needs --data DIR");
+  const psb::Dataset data(args.get("--data", ""));
+  const std::vector<Run_method> methods = parse_methods(args.get("--methods", "saliency,saliency-k"));
+  const std::vector<std::string> candidates = split_candidates(args.get("--candidates", "defaults"));
+  const int metric = metric_by_key(args.get("--metric", "ri"));
+  const std::size_t jobs = args.get_count("--jobs", 1, 1);
+  const std::filesystem::path out = args.get("--out", "psb_folds");
+  const std::string base = args.get("--set", "");
+  const std::vector<int> models = selected_models(data, args);
+  for(const std::string& c : candidates) // reject a bad candidate before any work
+  {
+    psb::saliency_overrides().clear();
+    psb::parse_saliency_overrides(base);
+    psb::parse_saliency_overrides(c);
+  }
+  psb::cpu_clock() = jobs > 1 ? psb::Cpu_clock::thread : psb::Cpu_clock::process;
+  auto label = [&](std::size_t c) { return candidates[c].empty() ? std::string("defaults") : candidates[c]; };
+
+  const double wall0 = psb::wall_seconds();
+  psb::Candidate_scores scores(candidates.size());
+  std::vector<std::string> problems;
+  for(std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    psb::saliency_overrides().clear();
+    psb::parse_saliency_overrides(base);
+    psb::parse_saliency_overrides(candidates[c]);
+    std::cerr << "candidate " << c + 1 << "/" << candidates.size() << ": " << label(c) << "\n";
+    const std::filesystem::path dir = out / ("candidate" + std::to_string(c + 1));
+    const std::vector<Model_result> results = for_each_model(
+      models, jobs, [&](int model, Model_result& r) { run_model(data, model, methods, dir, r); },
+      [](std::size_t, const std::vector<Model_result>&) {});
+    scores[c].assign(methods.size(), std::vector<std::optional<psb::Scores>>(models.size()));
+    for(std::size_t i = 0; i < models.size(); ++i)
+    {
+      for(std::size_t m = 0; m < methods.size(); ++m)
+        if(i < results.size() && m < results[i].methods.size() && results[i].methods[m].ok)
+          scores[c][m][i] = results[i].methods[m].scores;
+      for(const std::string& p : results[i].problems)
+        problems.push_back(label(c) + ", model " + std::to_string(models[i]) + ": " + p);
+    }
+  }
+  std::cerr << "human segmentations against each other\n";
+  const std::vector<Model_result> humans = human_results(data, models, jobs);
+  const psb::Fold_selection selection = psb::select_by_folds(models, scores, metric);
+  const double wall = psb::wall_seconds() - wall0;
+
+  psb::Score_mean human_overall;
+  std::map<std::string, psb::Score_mean> human_by_category;
+  std::vector<std::string> categories;
+  for(std::size_t i = 0; i < models.size(); ++i)
+  {
+    const std::string c = psb::category_of(models[i]);
+    if(std::find(categories.begin(), categories.end(), c) == categories.end())
+      categories.push_back(c);
+    if(humans[i].ok)
+    {
+      human_overall.add(humans[i].human.mean());
+      human_by_category[c].add(humans[i].human.mean());
+    }
+  }
+
+  std::ostringstream report;
+  report << "# Cross-validation over five folds\n\nCommand: `" << command << "`\n\n" << models.size()
+         << " models, " << candidates.size() << " candidate(s), " << jobs << " job(s), " << psb::format(wall, 1)
+         << " s wall. Fold j: (id - 1) % 20 is 2j or 2j + 1 (mod 5 on a full download). For each fold, the\n"
+         << "candidate with the least mean " << psb::metric_header(metric)
+         << " over the listed methods on the other four folds is scored on the fold.\n\n"
+         << "## Candidates on all models (in sample)\n\n";
+  psb::Table in_sample(psb::headline_header("candidate / method"));
+  for(std::size_t c = 0; c < candidates.size(); ++c)
+    for(std::size_t m = 0; m < methods.size(); ++m)
+    {
+      psb::Score_mean mean;
+      for(const auto& s : scores[c][m])
+        if(s) mean.add(*s);
+      in_sample.add_row(psb::headline_row(label(c) + " / " + methods[m].name, mean));
+    }
+  in_sample.print(report);
+
+  report << "\n## Choice per fold\n\n";
+  std::vector<std::string> fold_header = {"fold", "chosen on the other folds", "their mean"};
+  for(const Run_method& m : methods)
+    fold_header.push_back(m.name + " in fold");
+  psb::Table fold_table(fold_header);
+  for(int j = 0; j < psb::number_of_folds; ++j)
+  {
+    std::vector<std::string> row = {std::to_string(j), label(selection.chosen[j]),
+                                    psb::format(selection.chosen_on_others[j], 4)};
+    for(std::size_t m = 0; m < methods.size(); ++m)
+      row.push_back(psb::format(selection.in_fold[j][m], 4));
+    fold_table.add_row(row);
+  }
+  fold_table.print(report);
+
+  report << "\n## Out of fold\n\n";
+  psb::Table oof(psb::headline_header("method"));
+  for(std::size_t m = 0; m < methods.size(); ++m)
+    oof.add_row(psb::headline_row(methods[m].name, selection.overall[m]));
+  oof.add_row(psb::headline_row("people (human)", human_overall));
+  oof.print(report);
+
+  report << "\n## Per category, out of fold, against people (" << psb::metric_header(metric) << ")\n\n";
+  std::vector<std::string> category_header = {"category", "models", "people"};
+  for(const Run_method& m : methods)
+  {
+    category_header.push_back(m.name);
+    category_header.push_back("gap");
+  }
+  psb::Table per_category(category_header);
+  auto category_row = [&](const std::string& name, const psb::Score_mean& people,
+                          const std::vector<const psb::Score_mean*>& method_means) {
+    const double h = people.count() > 0 ? people.mean().value[metric] : std::numeric_limits<double>::quiet_NaN();
+    std::vector<std::string> row = {name, std::to_string(method_means.empty() ? 0 : method_means[0]->count()),
+                                    psb::format(h, 3)};
+    for(const psb::Score_mean* mean : method_means)
+    {
+      const double v = mean->count() > 0 ? mean->mean().value[metric] : std::numeric_limits<double>::quiet_NaN();
+      row.push_back(psb::format(v, 3));
+      row.push_back((v - h >= 0 ? "+" : "") + psb::format(v - h, 3));
+    }
+    return row;
+  };
+  {
+    std::vector<const psb::Score_mean*> means;
+    for(const auto& mean : selection.overall) means.push_back(&mean);
+    per_category.add_row(category_row("Overall", human_overall, means));
+  }
+  for(const std::string& c : categories)
+  {
+    std::vector<const psb::Score_mean*> means;
+    for(auto& by : selection.by_category) means.push_back(&by.at(c));
+    per_category.add_row(category_row(c, human_by_category[c], means));
+  }
+  per_category.print(report);
+  report << "\nProblems: " << problems.size() << ".\n";
+  for(const std::string& p : problems)
+    report << "- " << p << "\n";
+  std::cout << report.str();
+
+  psb::write_file_atomically(out / "folds.md", [&](std::ostream& o) { o << report.str(); });
+  psb::write_file_atomically(out / "folds.csv", [&](std::ostream& o) {
+    o << "fold,candidate,settings,mean_other_folds";
+    for(const Run_method& m : methods)
+      o << "," << m.name << "_in_fold";
+    o << "\n";
+    for(int j = 0; j < psb::number_of_folds; ++j)
+    {
+      o << j << "," << selection.chosen[j] + 1 << "," << psb::csv_field(label(selection.chosen[j])) << ","
+        << psb::csv_number(selection.chosen_on_others[j]);
+      for(std::size_t m = 0; m < methods.size(); ++m)
+        o << "," << psb::csv_number(selection.in_fold[j][m]);
+      o << "\n";
+    }
+  });
+  psb::write_file_atomically(out / "out_of_fold.csv", [&](std::ostream& o) {
+    o << "method,category,models,cd";
+    for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+      o << "," << psb::metric_key(m);
+    o << ",human_cd";
+    for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+      o << ",human_" << psb::metric_key(m);
+    o << "\n";
+    auto line = [&](const std::string& method, const std::string& category, const psb::Score_mean& mean,
+                    const psb::Score_mean& people) {
+      const psb::Scores s = mean.mean(), h = people.mean();
+      o << method << "," << category << "," << mean.count() << "," << psb::csv_number(s.cd);
+      for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+        o << "," << psb::csv_number(s.value[m]);
+      o << "," << psb::csv_number(h.cd);
+      for(int m = 0; m < psb::NUMBER_OF_METRICS; ++m)
+        o << "," << psb::csv_number(h.value[m]);
+      o << "\n";
+    };
+    for(std::size_t m = 0; m < methods.size(); ++m)
+    {
+      line(methods[m].name, "all", selection.overall[m], human_overall);
+      for(const std::string& c : categories)
+        line(methods[m].name, c, selection.by_category[m].at(c), human_by_category[c]);
+    }
+  });
+  std::cerr << "results in " << out.string() << "/ (folds.md, folds.csv, out_of_fold.csv, candidate*/seg/)\n";
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -741,6 +964,10 @@ int main(int argc, char** argv)
                  command_line(argc, argv));
     if(command == "human")
       return human(Arguments(argc, argv, 2, {"--data", "--ids", "--jobs", "--out"}), command_line(argc, argv));
+    if(command == "folds")
+      return folds(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--candidates", "--metric", "--jobs",
+                                             "--out", "--set"}),
+                   command_line(argc, argv));
     if(command == "--help" || command == "-h" || command == "help")
     {
       std::cout << usage_text;
