@@ -793,6 +793,7 @@ int folds(const Arguments& args, const std::string& command)
     const std::vector<Model_result> results = for_each_model(
       models, jobs, [&](int model, Model_result& r) { run_model(data, model, methods, dir, r); },
       [](std::size_t, const std::vector<Model_result>&) {});
+    write_results_csv(dir / "results.csv", methods, results, std::vector<char>(results.size(), 1));
     scores[c].assign(methods.size(), std::vector<std::optional<psb::Scores>>(models.size()));
     for(std::size_t i = 0; i < models.size(); ++i)
     {
@@ -942,7 +943,7 @@ int folds(const Arguments& args, const std::string& command)
         line(methods[m].name, c, selection.by_category[m].at(c), human_by_category[c]);
     }
   });
-  std::cerr << "results in " << out.string() << "/ (folds.md, folds.csv, out_of_fold.csv, candidate*/seg/)\n";
+  std::cerr << "results in " << out.string() << "/ (folds.md, folds.csv, out_of_fold.csv, candidate*/results.csv and seg/)\n";
   return 0;
 }
 

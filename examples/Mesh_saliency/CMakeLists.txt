@@ -7,3 +7,4 @@ endfunction()
 
 mesh_saliency_example(vertex_saliency_example)
 mesh_saliency_example(segmentation_example)
+mesh_saliency_example(segmentation_hierarchy_example 4)

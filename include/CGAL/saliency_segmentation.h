@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 #include <CGAL/Mesh_saliency/internal/segmentation.h>
 #include <CGAL/Mesh_saliency/parameters.h>
+#include <CGAL/Mesh_saliency/Segmentation_hierarchy.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -57,6 +58,23 @@ Segmentation_settings segmentation_settings(const NamedParameters& np, const cha
   s.crease_fraction = choose_parameter(get_parameter(np, internal_np::crease_fraction), s.crease_fraction);
   s.check(function_name);
   return s;
+}
+
+// The saliency values by vertex index, checked finite.
+template <class TriangleMesh, class VertexSaliencyMap, class NamedParameters>
+std::vector<double> saliency_by_index(const TriangleMesh& tm, const internal::Mesh_arrays& mesh,
+                                      VertexSaliencyMap saliency, const NamedParameters& np, const char* name)
+{
+  std::vector<double> values(mesh.number_of_vertices);
+  const auto vim = get_initialized_vertex_index_map(tm, np);
+  for(auto v : vertices(tm))
+  {
+    const double s = get(saliency, v);
+    if(!std::isfinite(s))
+      throw std::invalid_argument(std::string(name) + ": a saliency value is not a finite number");
+    values[get(vim, v)] = s;
+  }
+  return values;
 }
 
 template <class TriangleMesh, class FaceSegmentMap, class NamedParameters>
@@ -106,8 +124,12 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   boundary is short for the smaller segment (its area at least 7 times \f$\ell^2/4\pi\f$, \f$\ell\f$
   the boundary's length: a protruding limb). While there are still more segments than the budget
   or the target, any boundary is merged, the least crease fraction times the square root of the
-  smaller segment's relative area first. With a target count, as many parts are grown as without
-  one (at least twice the target), and the merging stops at the target. Segments smaller than 0.5%
+  smaller segment's relative area first. These merges, continued down to one segment, are the
+  merge hierarchy (`segmentation_hierarchy_from_saliency_values()`): without a target the result
+  is its level where no weak boundary is left, with a target count its level with that many
+  segments. With a target, as many parts are grown as without one (at least twice the target),
+  and if the pipeline finds fewer segments than the target, small pieces are cut from the largest
+  segments at their most salient vertices until there are as many. Segments smaller than 0.5%
   of the mesh area (slivers of the cuts) are merged first, and the smallest ones last while there
   are more than the budget, each into the neighbour with
   which it shares the longest boundary.
@@ -150,10 +172,10 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
       \cgalParamDefault{16}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_segments}
-      \cgalParamDescription{a target number of segments (the benchmark's "by model" protocol): parts are
-                            grown, from the most salient free vertices once the features are used up, and
-                            merged down to this many segments; fewer when the growth finds no more parts
-                            (15 of the 95 development models); 0 lets the method decide}
+      \cgalParamDescription{a target number of segments (the benchmark's "by model" protocol): the level of
+                            the merge hierarchy with this many segments, pieces cut from the largest
+                            segments where the pipeline finds fewer; fewer only when every segment is a
+                            single face; 0 lets the method decide}
       \cgalParamType{integer, at least 0}
       \cgalParamDefault{0}
     \cgalParamNEnd
@@ -216,15 +238,7 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
   const char* name = "CGAL::Mesh_saliency::segmentation_from_saliency_values";
   const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
-  std::vector<double> values(mesh.number_of_vertices);
-  const auto vim = get_initialized_vertex_index_map(tm, np);
-  for(auto v : vertices(tm))
-  {
-    const double s = get(saliency, v);
-    if(!std::isfinite(s))
-      throw std::invalid_argument(std::string(name) + ": a saliency value is not a finite number");
-    values[get(vim, v)] = s;
-  }
+  const std::vector<double> values = internal::saliency_by_index(tm, mesh, saliency, np, name);
   return internal::segment_with_saliency(tm, mesh, values, segment_ids, settings, np, nullptr);
 }
 
@@ -261,6 +275,75 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
   internal::Vertex_factors factors;
   const std::vector<double> saliency = internal::compute_vertex_saliency(mesh, settings.saliency, factors);
   return internal::segment_with_saliency(tm, mesh, saliency, segment_ids, settings, np, nullptr);
+}
+
+/*!
+  \ingroup PkgMeshSaliencyRef
+
+  computes the merge hierarchy of the segmentation of `segmentation_from_saliency_values()`: its
+  finest segments and the merges that take them down to one segment per connected component
+  (see `Segmentation_hierarchy`). Any number of segments is then read from it without
+  recomputing: `hierarchy.segments(tm, segment_ids, c)`. The level read with the automatic count,
+  or with the target count given here, is the segmentation that
+  `segmentation_from_saliency_values()` writes with the same parameters.
+
+  \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
+  \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
+          `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
+  \tparam NamedParameters a sequence of named parameters
+
+  \param tm the mesh
+  \param saliency the vertex saliency, as computed by `vertex_saliency_values()`
+  \param np the named parameters of `segmentation_from_saliency_values()`; `number_of_segments`
+            is the largest count the caller wants to read: the finest level has at least that many
+            segments (when the mesh has that many faces), and with more than half of
+            `maximum_number_of_segments` the main loop grows more parts than without
+
+  \returns the hierarchy; an empty one (no segment) for a mesh without faces
+  \throws std::invalid_argument in the cases of `segmentation_from_saliency_values()`
+*/
+template <class TriangleMesh, class VertexSaliencyMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Segmentation_hierarchy segmentation_hierarchy_from_saliency_values(
+    const TriangleMesh& tm, VertexSaliencyMap saliency, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_from_saliency_values";
+  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  internal::Segment_hierarchy_data data;
+  internal::build_segment_hierarchy(mesh, internal::saliency_by_index(tm, mesh, saliency, np, name), settings, data);
+  return Segmentation_hierarchy(std::move(data));
+}
+
+/*!
+  \ingroup PkgMeshSaliencyRef
+
+  computes the vertex saliency (`vertex_saliency_values()`) and the merge hierarchy of the
+  segmentation with it (`segmentation_hierarchy_from_saliency_values()`). Takes the named
+  parameters of both.
+
+  \code
+  CGAL::Mesh_saliency::Segmentation_hierarchy hierarchy =
+      CGAL::Mesh_saliency::segmentation_hierarchy_via_saliency_values(mesh);
+  for(std::size_t c = hierarchy.coarsest_number_of_segments(); c <= hierarchy.finest_number_of_segments(); ++c)
+    hierarchy.segments(mesh, segment_ids, c); // c segments, nested levels
+  \endcode
+
+  \returns the hierarchy
+  \throws std::invalid_argument in the cases of `vertex_saliency_values()` and of
+          `segmentation_from_saliency_values()`
+*/
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Segmentation_hierarchy segmentation_hierarchy_via_saliency_values(
+    const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_via_saliency_values";
+  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  internal::Vertex_factors factors;
+  internal::Segment_hierarchy_data data;
+  internal::build_segment_hierarchy(mesh, internal::compute_vertex_saliency(mesh, settings.saliency, factors),
+                                    settings, data);
+  return Segmentation_hierarchy(std::move(data));
 }
 
 } // namespace Mesh_saliency

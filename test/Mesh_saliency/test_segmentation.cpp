@@ -172,8 +172,15 @@ BOOST_AUTO_TEST_CASE(the_paper_variant_finds_every_limb)
 // The minima-rule merging alone, with the package's defaults (crease fraction 0.4, concavity
 // threshold 3, protrusion ratio 7), on segments given by a label per face of `shape`: returns
 // the segment of every face after the merging.
+std::size_t number_of_segments(const std::vector<msi::Index>& segment_of)
+{
+  return std::set<msi::Index>(segment_of.begin(), segment_of.end()).size();
+}
+
+// The segments labelled `label`, merged by the minima rule: the automatic level of the merge
+// sequence with a budget of 16 segments, or its level with `target` segments.
 std::vector<msi::Index> merge_labelled_segments(const Shape& shape, const std::function<std::size_t(std::size_t)>& label,
-                                                std::size_t maximum_count, std::size_t minimum_count)
+                                                std::size_t target = 0)
 {
   const msi::Mesh_arrays arrays =
       msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
@@ -192,14 +199,21 @@ std::vector<msi::Index> merge_labelled_segments(const Shape& shape, const std::f
     table.add(segment);
   }
   const msi::Segmentation_settings defaults;
-  table.merge_weak_boundaries(defaults.crease_fraction, maximum_count, minimum_count, defaults.concavity_threshold,
-                              defaults.protrusion_ratio);
-  return segment_of;
-}
-
-std::size_t number_of_segments(const std::vector<msi::Index>& segment_of)
-{
-  return std::set<msi::Index>(segment_of.begin(), segment_of.end()).size();
+  msi::Segment_hierarchy_data hierarchy;
+  hierarchy.leaf_of = segment_of;
+  hierarchy.leaves = segments.size();
+  std::vector<std::pair<msi::Index, msi::Index>> merges;
+  table.log_merges(&merges);
+  hierarchy.automatic = table.merge_weak_boundaries(defaults.crease_fraction, 16, defaults.concavity_threshold,
+                                                    defaults.protrusion_ratio);
+  hierarchy.merges = merges;
+  // the log ends with every boundary merged: one segment for a connected mesh
+  BOOST_TEST(hierarchy.coarsest() == 1u);
+  BOOST_TEST(number_of_segments(segment_of) == 1u);
+  std::vector<msi::Index> level;
+  const std::size_t count = hierarchy.level(target > 0 ? target : hierarchy.automatic, level);
+  BOOST_TEST(count == number_of_segments(level));
+  return level;
 }
 
 BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
@@ -208,10 +222,10 @@ BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
   // limb of a limbed sphere against its body (a concave crease between them)
   const Shape sphere = ms::make_icosphere(4);
   const auto upper = [&](std::size_t f) { return std::size_t(sphere.points[sphere.triangles[f][0]][2] > 0); };
-  BOOST_TEST(number_of_segments(merge_labelled_segments(sphere, upper, 16, 1)) == 1u);
+  BOOST_TEST(number_of_segments(merge_labelled_segments(sphere, upper)) == 1u);
   const Shape limbed = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.4, 1.0}});
   const auto part = [&](std::size_t f) { return limbed.part_of_triangle[f]; };
-  BOOST_TEST(number_of_segments(merge_labelled_segments(limbed, part, 16, 1)) == 2u);
+  BOOST_TEST(number_of_segments(merge_labelled_segments(limbed, part)) == 2u);
 }
 
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
@@ -226,8 +240,8 @@ BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
       return std::size_t((shape.points[t[0]][2] + shape.points[t[1]][2] + shape.points[t[2]][2]) / 3 < height);
     };
   };
-  BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(1.2), 16, 1)) == 2u);
-  BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(0.1), 16, 1)) == 1u);
+  BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(1.2))) == 2u);
+  BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(0.1))) == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
@@ -235,7 +249,7 @@ BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
   // a body with a wide limb and a thin one, both behind concave creases: asked for two
   // segments, the merging joins the thin limb to the body and keeps the wide one
   const Shape shape = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.5, 0.8}, {{1, 0, 0}, 0.25, 0.8}});
-  const auto segment_of = merge_labelled_segments(shape, [&](std::size_t f) { return shape.part_of_triangle[f]; }, 2, 2);
+  const auto segment_of = merge_labelled_segments(shape, [&](std::size_t f) { return shape.part_of_triangle[f]; }, 2);
   BOOST_TEST(number_of_segments(segment_of) == 2u);
   auto segment_of_part = [&](std::size_t part) {
     const auto it = std::find(shape.part_of_triangle.begin(), shape.part_of_triangle.end(), part);
@@ -566,4 +580,76 @@ BOOST_AUTO_TEST_CASE(a_part_thinner_than_the_fuzzy_region_keeps_its_inner_half)
   BOOST_TEST_MESSAGE("area kept: deepest ring as source " << deepest_ring << ", inner half " << inner_half);
   BOOST_TEST(deepest_ring < 0.2);
   BOOST_TEST(inner_half > 0.4); // (here the cut runs out to the other tip: the sink side is as thin)
+}
+
+// Every level of the hierarchy is a valid segmentation with that many segments, each level is
+// nested in the next coarser one, the automatic level and the level of a target count are what
+// segmentation_via_saliency_values() writes, and both mesh types give the same hierarchy.
+BOOST_AUTO_TEST_CASE(the_merge_hierarchy_holds_every_count)
+{
+  const Shape shape = ms::make_limbed_sphere(4, four_limbs);
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  const ms::Segmentation_hierarchy hierarchy = ms::segmentation_hierarchy_via_saliency_values(mesh);
+  BOOST_TEST(hierarchy.number_of_faces() == num_faces(mesh));
+  BOOST_TEST(hierarchy.coarsest_number_of_segments() == 1u);
+  BOOST_TEST(hierarchy.finest_number_of_segments() >= 5u);
+  BOOST_TEST(hierarchy.merges().size() ==
+             hierarchy.finest_number_of_segments() - hierarchy.coarsest_number_of_segments());
+  BOOST_TEST(hierarchy.automatic_number_of_segments() == 5u);
+
+  std::size_t automatic = 0;
+  BOOST_TEST(hierarchy.segments(hierarchy.automatic_number_of_segments()) == segment(mesh, automatic));
+  std::vector<std::size_t> finer;
+  for(std::size_t c = hierarchy.finest_number_of_segments(); c >= 1; --c)
+  {
+    BOOST_TEST_CONTEXT("level " << c)
+    {
+      std::map<Surface_mesh::Face_index, std::size_t> ids;
+      BOOST_TEST(hierarchy.segments(mesh, boost::make_assoc_property_map(ids), c) == c);
+      std::vector<std::size_t> level;
+      for(auto f : faces(mesh)) level.push_back(ids.at(f));
+      BOOST_TEST(level == hierarchy.segments(c));
+      check_valid_segmentation(mesh, level, c);
+      // nested: the faces of a segment of the finer level all lie in one segment of this one
+      std::map<std::size_t, std::size_t> parent;
+      for(std::size_t f = 0; f < finer.size(); ++f)
+        BOOST_TEST_REQUIRE(parent.emplace(finer[f], level[f]).first->second == level[f]);
+      // a target up to half the parts the main loop grows (16) reads the same hierarchy
+      std::size_t count = 0;
+      if(c <= 8)
+        BOOST_TEST(segment(mesh, count, msp::number_of_segments(c)) == level);
+      finer = level;
+    }
+  }
+  // counts outside the hierarchy are clamped to its finest and coarsest levels
+  BOOST_TEST(hierarchy.segments(0) == hierarchy.segments(1));
+  BOOST_TEST(hierarchy.segments(1000) == hierarchy.segments(hierarchy.finest_number_of_segments()));
+
+  const auto polyhedron = to_mesh<Polyhedron>(shape);
+  const ms::Segmentation_hierarchy same = ms::segmentation_hierarchy_via_saliency_values(polyhedron);
+  BOOST_TEST(same.merges() == hierarchy.merges());
+  BOOST_TEST(same.segments(3) == hierarchy.segments(3));
+  std::map<Surface_mesh::Face_index, std::size_t> other_ids;
+  BOOST_CHECK_THROW(same.segments(to_mesh<Surface_mesh>(ms::make_icosphere(2)), boost::make_assoc_property_map(other_ids), 2),
+                    std::invalid_argument);
+}
+
+// A target above what the pipeline finds is reached by cutting pieces from the largest
+// segments: a sphere has no feature, and still gives as many connected segments as asked.
+BOOST_AUTO_TEST_CASE(a_target_above_the_parts_found_is_reached)
+{
+  const auto mesh = to_mesh<Surface_mesh>(ms::make_icosphere(3));
+  for(std::size_t target : {2u, 4u, 7u})
+  {
+    std::size_t count = 0;
+    const auto ids = segment(mesh, count, msp::number_of_segments(target));
+    BOOST_TEST(count == target);
+    check_valid_segmentation(mesh, ids, count);
+  }
+  // more segments than faces: every face is a segment
+  const auto tiny = to_mesh<Surface_mesh>(ms::make_icosphere(0));
+  std::size_t count = 0;
+  const auto ids = segment(tiny, count, msp::number_of_segments(100));
+  BOOST_TEST(count == num_faces(tiny));
+  check_valid_segmentation(tiny, ids, count);
 }

@@ -112,8 +112,24 @@ public:
     return best;
   }
 
+  // From now on, every merge (gone, kept) is appended to `log`, in table ids.
+  void log_merges(std::vector<std::pair<Index, Index>>* log) { merge_log_ = log; }
+
+  // Table id -> the number of the segment among the alive ones, in creation order (no_index
+  // for merged segments); `count` receives how many are alive.
+  std::vector<Index> alive_numbering(std::size_t& count) const
+  {
+    std::vector<Index> number(faces_.size(), no_index);
+    count = 0;
+    for(std::size_t s = 0; s < faces_.size(); ++s)
+      if(!faces_[s].empty()) number[s] = Index(count++);
+    return number;
+  }
+
   void merge_into(std::size_t s, std::size_t t)
   {
+    if(merge_log_ != nullptr)
+      merge_log_->emplace_back(Index(s), Index(t));
     for(Index f : faces_[s]) segment_of_[f] = Index(t);
     faces_[t].insert(faces_[t].end(), faces_[s].begin(), faces_[s].end());
     area_[t] += area_[s];
@@ -143,6 +159,43 @@ public:
     }
   }
 
+  // Length of the contour `depth` face rings into segment s from its boundary with segment t:
+  // the edges between the faces `depth` and `depth + 1` rings in (0 where s ends before).
+  double offset_contour(std::size_t s, std::size_t t, Index depth, const Dual_graph& graph,
+                        Face_workspace& workspace) const
+  {
+    std::vector<Index> sources, ring;
+    for(Index f : faces_[s])
+      for(Index g : mesh_.face_neighbors[f])
+        if(g != no_index && segment_of_[g] == Index(t))
+        {
+          sources.push_back(f);
+          break;
+        }
+    if(sources.empty())
+      return 0;
+    workspace.mark.clear();
+    visit_faces(
+        graph, workspace, sources, [](Index) { return true; }, [&](Index g) { return segment_of_[g] == Index(s); },
+        [&](Index f, Index d) {
+          if(d == depth) ring.push_back(f);
+          else if(d == depth + 1) workspace.mark.insert(f);
+        },
+        depth + 1);
+    double length = 0;
+    for(Index f : ring)
+      for(int side = 0; side < 3; ++side)
+      {
+        const Index g = mesh_.face_neighbors[f][side];
+        if(g != no_index && workspace.mark.contains(g))
+        {
+          const auto& fv = mesh_.face_vertices[f];
+          length += distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
+        }
+      }
+    return length;
+  }
+
   // Minima rule: two segments whose shared boundary does not run along a concave crease are
   // not two parts. The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds
   // inwards, 0 where it is convex; a crease edge is more than `crease_factor` times as
@@ -150,12 +203,14 @@ public:
   // not depend on the sampling density). A boundary's score is the fraction of its length on
   // crease edges: a mean would let a few very concave edges (where the boundary crosses the
   // foot of a third part) keep a flat boundary.
-  // Merging goes in two rounds, never below `minimum_count` segments. First the weak
-  // boundaries, whose score is below `threshold`, lowest score first (the smaller side first
-  // on a tie). Then, while there are more than `maximum_count` segments, any boundary, the
-  // least salient first: least score times the square root of the smaller side's relative
-  // area (Hoffman and Singh's salience grows with the boundary's strength and the part's
-  // size). So a target count is reached by merging small pieces rather than whole parts.
+  // Each merge takes the weakest boundary of two rounds. First the weak boundaries, whose
+  // score is below `threshold`, lowest score first (the smaller side first on a tie). When
+  // there is none, any boundary, the least salient first: least score times the square root
+  // of the smaller side's relative area (Hoffman and Singh's salience grows with the
+  // boundary's strength and the part's size), so that a small count is reached by merging
+  // small pieces rather than whole parts. Merging goes on down to one segment per connected
+  // component (the merge log is the hierarchy); returns the automatic count: the number of
+  // segments the first time no weak boundary is left with at most `automatic_budget` segments.
   // (Measured on the development split with a target: 1 - RI 0.131, against 0.154 with the
   // score alone in both rounds and 0.134 with the product in both.)
   // A boundary below `threshold` is not weak when it is short for the smaller side: that
@@ -168,8 +223,15 @@ public:
   // is the shared boundary's, not the side's whole perimeter: a neck between two pieces
   // counts even where the pieces also border others (measured: the whole perimeter gives
   // 1 - RI 0.132-0.134 instead of 0.129 on the development split).
-  void merge_weak_boundaries(double threshold, std::size_t maximum_count, std::size_t minimum_count,
-                             double crease_factor, double protrusion_ratio)
+  // A short boundary is a part boundary only where the surface does not go on as a tube: when
+  // `tube_depth` > 0, it is kept only if, on one side at least, the contour `tube_depth` times
+  // its radius l / 2 pi away (in face rings) is at least `tube_widening` times as long as the
+  // boundary. Every cross-section of a long tube is short for the piece it cuts off, but a
+  // limb's root (where the body widens) or a neck (where both sides do) is where the
+  // surface's cross-section changes.
+  std::size_t merge_weak_boundaries(double threshold, std::size_t automatic_budget, double crease_factor,
+                                    double protrusion_ratio, double tube_depth = 0, double tube_widening = 0,
+                                    const Dual_graph* graph = nullptr, Face_workspace* workspace = nullptr)
   {
     struct Boundary { double length = 0, concavity = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
@@ -189,10 +251,32 @@ public:
         }
     };
     Boundary all_edges;
-    for_each_edge([&](Index, Index, double length, double concavity) {
+    double step_sum = 0; // face centroid to face centroid across the edges: the length of a face ring
+    auto centroid = [&](Index f) {
+      const auto& fv = mesh_.face_vertices[f];
+      return (1.0 / 3.0) * (mesh_.points[fv[0]] + mesh_.points[fv[1]] + mesh_.points[fv[2]]);
+    };
+    std::size_t edges = 0;
+    for_each_edge([&](Index f, Index g, double length, double concavity) {
       all_edges.length += length;
       all_edges.concavity += length * concavity;
+      if(tube_depth > 0) step_sum += distance(centroid(f), centroid(g));
+      ++edges;
     });
+    const double ring_length = edges > 0 ? step_sum / double(edges) : 0.0;
+    const bool tube_rule = tube_depth > 0 && graph != nullptr && workspace != nullptr && ring_length > 0;
+    std::map<std::pair<Index, Index>, bool> widens; // by boundary, until a side changes
+    auto widens_on_a_side = [&](const std::pair<Index, Index>& sides, double length) {
+      const auto known = widens.find(sides);
+      if(known != widens.end())
+        return known->second;
+      const double rings = std::ceil(tube_depth * length / (2.0 * CGAL_PI) / ring_length);
+      const Index depth = Index((std::min)(rings, 1e6));
+      const bool wider = offset_contour(sides.first, sides.second, depth, *graph, *workspace) >= tube_widening * length ||
+                         offset_contour(sides.second, sides.first, depth, *graph, *workspace) >= tube_widening * length;
+      widens.emplace(sides, wider);
+      return wider;
+    };
     const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
     // a boundary's score: the fraction of its length on crease edges, whose concavity is at
     // least `crease_factor` times the mesh's mean
@@ -205,24 +289,25 @@ public:
         b.concavity += length;
     });
     const double total_area = std::accumulate(area_.begin(), area_.end(), 0.0);
+    std::size_t automatic = 0;
     while(!boundaries.empty())
     {
       const std::size_t alive = number_alive();
-      if(alive <= minimum_count)
-        return;
       auto weakest = boundaries.end();
       for(int round = 0; round < 2 && weakest == boundaries.end(); ++round)
       {
-        if(round == 1 && alive <= maximum_count)
-          return;
+        if(round == 1 && automatic == 0 && alive <= automatic_budget)
+          automatic = alive;
         std::pair<double, double> weakest_key{std::numeric_limits<double>::infinity(), 0.0};
         for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
         {
           const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
           const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
           const double length = it->second.length;
+          if(round == 0 && score >= threshold)
+            continue;
           const bool short_boundary = smaller_area * 4.0 * CGAL_PI >= protrusion_ratio * length * length;
-          if(round == 0 && (score >= threshold || short_boundary))
+          if(round == 0 && short_boundary && (!tube_rule || widens_on_a_side(it->first, length)))
             continue;
           const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
           const std::pair<double, double> key{round == 0 ? score : score * std::sqrt(smaller), smaller};
@@ -230,11 +315,14 @@ public:
         }
       }
       if(weakest == boundaries.end())
-        return;
+        break;
       // the smaller segment joins the larger, which keeps the larger's id
       Index kept = weakest->first.first, gone = weakest->first.second;
       if(area_[gone] > area_[kept]) std::swap(kept, gone);
       merge_into(gone, kept);
+      for(auto it = widens.begin(); it != widens.end();)
+        it = (it->first.first == kept || it->first.second == kept || it->first.first == gone || it->first.second == gone)
+                 ? widens.erase(it) : std::next(it);
       std::map<std::pair<Index, Index>, Boundary> updated;
       for(const auto& [key, b] : boundaries)
       {
@@ -246,6 +334,7 @@ public:
       }
       boundaries.swap(updated);
     }
+    return automatic > 0 ? automatic : number_alive();
   }
 
   // Renumbers the surviving segments 0..n-1 in their order of creation; returns n.
@@ -272,6 +361,7 @@ private:
   std::vector<Index>& segment_of_;
   std::vector<std::vector<Index>> faces_;
   std::vector<double> area_;
+  std::vector<std::pair<Index, Index>>* merge_log_ = nullptr;
 };
 
 } // namespace internal

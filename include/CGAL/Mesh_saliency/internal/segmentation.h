@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_saliency/internal/part_saliency.h>
 #include <CGAL/Mesh_saliency/internal/region_growing.h>
 #include <CGAL/Mesh_saliency/internal/salient_features.h>
+#include <CGAL/Mesh_saliency/internal/segment_hierarchy.h>
 #include <CGAL/Mesh_saliency/internal/segment_table.h>
 #include <CGAL/Mesh_saliency/internal/vertex_saliency.h>
 #include <CGAL/number_type_config.h>
@@ -52,6 +53,11 @@ struct Segmentation_settings
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
   double sub_part_growth_size = 0.5;    // MINIMA_RULE: a sub-part takes every face it reaches up to this times PR_min
   double sub_part_inner_depth = 0.5;    // MINIMA_RULE: the cut may move a sub-part's boundary inwards by this fraction of its depth
+  double tube_depth = 0;                // MINIMA_RULE: a short boundary is kept only where a side widens this many radii away; 0: always
+  double tube_widening = 1.5;           // MINIMA_RULE: ... to this many times the boundary's length
+  std::size_t parts_to_grow = 16;       // MINIMA_RULE: the main loop grows up to this many parts (twice a target count if more)
+  double split_piece_size = 0.035;      // with a target above the segments found: pieces cut off are this fraction of the area
+  bool seed_beyond_features = false;    // with a target: once the features are used up, seed at the most salient free vertex
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -87,6 +93,8 @@ struct Segmentation_settings
       fail("sub_part_growth_size must be finite and non-negative");
     if(!(sub_part_inner_depth > 0 && sub_part_inner_depth <= 1))
       fail("sub_part_inner_depth must lie in (0, 1]");
+    if(parts_to_grow < 1)
+      fail("parts_to_grow must be at least 1");
     saliency.check(function_name);
   }
 };
@@ -300,23 +308,91 @@ inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& sa
   }
 }
 
+// With a target count above the number of segments the pipeline found, pieces are cut from
+// the largest segments until there are as many, as sub-parts are: from the most salient
+// inner vertex not tried yet, a region takes every face it reaches up to `growth` (then grows
+// by part saliency, at most a third of the segment), and the minimum cut smooths its
+// boundary. A small piece at a salient tip costs the least agreement with a segmentation that
+// has one segment fewer (halving a segment costs the most). Where no vertex gives a piece,
+// the region grown as it is, or else half the segment, or else one face, is taken: fewer
+// segments than asked are left only when every segment is one face.
+inline void split_to_count(const Mesh_arrays& mesh, const Dual_graph& graph, const std::vector<double>& saliency,
+                           const Segmentation_settings& settings, std::size_t count, Part_cutter& cutter,
+                           Segment_table& segments, const std::vector<Index>& segment_of)
+{
+  if(segments.number_alive() >= count)
+    return;
+  std::vector<char> tried(mesh.number_of_vertices, 0);
+  constexpr int tries_per_cut = 8;
+  while(segments.number_alive() < count)
+  {
+    std::size_t s = no_index;
+    for(std::size_t t = 0; t < segments.size(); ++t)
+      if(segments.faces(t).size() > 1 && (s == no_index || segments.area(t) > segments.area(s)))
+        s = t;
+    if(s == no_index)
+      return;
+    const auto in_segment = [&](Index f) { return segment_of[f] == Index(s); };
+    const std::size_t size = segments.faces(s).size();
+    std::vector<Index> seeds;
+    for(Index f : segments.faces(s))
+      for(Index v : mesh.face_vertices[f])
+        if(!tried[v] && all_faces_around(mesh, v, in_segment)) { tried[v] = 1; seeds.push_back(v); }
+    for(Index v : seeds) tried[v] = 0;
+    std::stable_sort(seeds.begin(), seeds.end(), [&](Index u, Index v) { return saliency[u] > saliency[v]; });
+    if(seeds.size() > std::size_t(tries_per_cut)) seeds.resize(tries_per_cut);
+    Growth_settings growth;
+    growth.minimum_part_size = 1.0;
+    growth.maximum_area = (std::min)(segments.area(s) / 3.0, settings.split_piece_size * mesh.total_area);
+    std::vector<Index> piece, fallback;
+    for(Index seed : seeds)
+    {
+      tried[seed] = 1;
+      const std::vector<Index> grown = cutter.grow(seed, in_segment, growth);
+      if(grown.empty() || grown.size() >= size)
+        continue;
+      if(fallback.empty()) fallback = grown;
+      piece = cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
+      if(!piece.empty() && piece.size() < size)
+        break;
+      piece.clear();
+    }
+    if(piece.empty()) piece = fallback;
+    if(piece.empty())
+    {
+      Growth_settings half;
+      half.minimum_part_size = 1.0; // every face it reaches, up to half the segment
+      half.maximum_area = 0.5 * segments.area(s);
+      piece = cutter.grow(mesh.face_vertices[segments.faces(s).front()][0], in_segment, half);
+      if(piece.empty() || piece.size() >= size)
+        piece.assign(1, segments.faces(s).front()); // a few faces without an inner vertex
+    }
+    segments.split_off(s, std::move(piece));
+    segments.prune(s);
+    segments.split_disconnected(graph, cutter.workspace()); // the cut may leave the rest in pieces
+  }
+}
+
 // The saliency-optimised segmentation (paper §5): salient features, fast opposite feature
 // selection, saliency-optimised region growing and minimum-cut boundary smoothing,
 // iterated on the unsegmented remainder until the segment budget, the iteration depth or
 // the features run out; the remainder's connected components are the last segments. With
-// MINIMA_RULE, sub-parts are then cut from the segments, and the segments that no concave
-// crease sets apart merge.
-// Writes segment_of[f] in [0, n) for every face and returns n.
-inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<double>& saliency,
-                                const Segmentation_settings& settings, std::vector<Index>& segment_of,
-                                Segmentation_timings* timings = nullptr)
+// MINIMA_RULE, sub-parts are then cut from the segments. These are the hierarchy's leaves
+// (cut further if a target count asks for more); the hierarchy's merges then take them down
+// to one segment per connected component: with MINIMA_RULE, the segments that no concave
+// crease sets apart first, then the least salient boundaries; with PAPER, the smallest segment
+// into its neighbour.
+inline void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<double>& saliency,
+                                    const Segmentation_settings& settings, Segment_hierarchy_data& hierarchy,
+                                    Segmentation_timings* timings = nullptr)
 {
   Segmentation_timings local_timings;
   Segmentation_timings& time = timings ? *timings : local_timings;
   const std::size_t n = mesh.number_of_faces;
-  segment_of.assign(n, no_index);
+  hierarchy = Segment_hierarchy_data();
+  std::vector<Index> segment_of(n, no_index);
   if(n == 0)
-    return 0;
+    return;
 
   const Dual_graph graph = make_dual_graph(mesh);
   Part_cutter cutter(mesh, graph, settings, time);
@@ -343,15 +419,14 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
   auto available = [&](Index f) { return segment_of[f] == no_index; };
   auto vertex_is_free = [&](Index v) { return all_faces_around(mesh, v, available); };
 
-  const std::size_t budget = (settings.number_of_segments > 0 ? settings.number_of_segments
-                                                              : settings.maximum_number_of_segments);
   // MINIMA_RULE grows more parts than it keeps, and then merges those that no concave
-  // boundary separates: with a target count, as many as without (at least twice the
+  // boundary separates; with a target count, as many as without (at least twice the
   // target), so that the target only decides where the merging stops.
+  const std::size_t target = settings.number_of_segments;
   const bool merge_by_concavity = settings.variant == Segmentation_variant::MINIMA_RULE;
-  const std::size_t growth_budget =
-      merge_by_concavity && settings.number_of_segments > 0
-          ? (std::max)(settings.maximum_number_of_segments, 2 * budget) : budget;
+  const std::size_t growth_budget = merge_by_concavity
+                                        ? (std::max)(settings.parts_to_grow, 2 * target)
+                                        : (std::max)(settings.maximum_number_of_segments, target);
   std::vector<char> used(mesh.number_of_vertices, 0);
   Growth_settings growth;
   growth.minimum_part_size = settings.minimum_part_size;
@@ -365,7 +440,7 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
     std::vector<Index> candidates;
     for(Index v : features)
       if(!used[v] && vertex_is_free(v)) candidates.push_back(v);
-    if(candidates.empty() && settings.number_of_segments > 0)
+    if(candidates.empty() && target > 0 && settings.seed_beyond_features)
     {
       // A target count asks for more parts than there are features: seed at the most
       // salient free vertex instead.
@@ -423,14 +498,43 @@ inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<doubl
     Phase_clock clock(time.finishing);
     segments.split_disconnected(graph, cutter.workspace()); // a sub-part may cut its segment in two
     segments.merge_small(sliver_area, any_count);
-    segments.merge_weak_boundaries(settings.crease_fraction, budget,
-                                   settings.number_of_segments > 0 ? settings.number_of_segments : 1,
-                                   settings.concavity_threshold, settings.protrusion_ratio);
   }
-  // Without the merging, the smallest segments join a neighbour while there are more than the budget.
+  split_to_count(mesh, graph, saliency, settings, target, cutter, segments, segment_of);
+
   Phase_clock clock(time.finishing);
-  segments.merge_small(sliver_area, budget);
-  return segments.compact();
+  std::vector<std::pair<Index, Index>> merges;
+  segments.log_merges(&merges);
+  const std::vector<Index> leaf = segments.alive_numbering(hierarchy.leaves);
+  hierarchy.leaf_of.resize(n);
+  for(std::size_t f = 0; f < n; ++f) hierarchy.leaf_of[f] = leaf[segment_of[f]];
+  if(merge_by_concavity)
+    hierarchy.automatic = segments.merge_weak_boundaries(settings.crease_fraction, settings.maximum_number_of_segments,
+                                                         settings.concavity_threshold, settings.protrusion_ratio,
+                                                         settings.tube_depth, settings.tube_widening, &graph,
+                                                         &cutter.workspace());
+  else
+  {
+    // the paper's pipeline: the smallest segments join a neighbour while there are more than the budget
+    hierarchy.automatic = (std::min)(hierarchy.leaves, settings.maximum_number_of_segments);
+    segments.merge_small(0.0, 1);
+  }
+  segments.log_merges(nullptr);
+  hierarchy.merges.reserve(merges.size());
+  for(const auto& [gone, kept] : merges)
+    hierarchy.merges.emplace_back(leaf[gone], leaf[kept]);
+  hierarchy.automatic = hierarchy.clamp(hierarchy.automatic);
+}
+
+// The segmentation: the hierarchy's level with the target number of segments, or its
+// automatic level. Writes segment_of[f] in [0, n) for every face and returns n.
+inline std::size_t segment_mesh(const Mesh_arrays& mesh, const std::vector<double>& saliency,
+                                const Segmentation_settings& settings, std::vector<Index>& segment_of,
+                                Segmentation_timings* timings = nullptr)
+{
+  Segment_hierarchy_data hierarchy;
+  build_segment_hierarchy(mesh, saliency, settings, hierarchy, timings);
+  return hierarchy.level(settings.number_of_segments > 0 ? settings.number_of_segments : hierarchy.automatic,
+                         segment_of);
 }
 
 } // namespace internal
