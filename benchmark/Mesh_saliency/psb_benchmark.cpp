@@ -857,6 +857,46 @@ int folds(const Arguments& args, const std::string& command)
   }
   fold_table.print(report);
 
+  if(candidates.size() > 2)
+  {
+    // Each change judged alone: chosen per fold between the first candidate and it.
+    report << "\n## Each candidate against the first, out of fold\n\n"
+           << "Per fold, the better of `" << label(0) << "` and the candidate on the other four folds. Folds: how\n"
+           << "many of the five chose the candidate; categories: in how many its out-of-fold "
+           << psb::metric_header(metric) << " (mean over the methods)\nis lower / higher than the first's.\n\n";
+    std::vector<std::string> header = {"candidate", "folds"};
+    for(const Run_method& m : methods)
+      for(const char* metric_name : {" CD", " HD", " 1-RI", " GCE", " LCE"})
+        header.push_back(m.name + metric_name);
+    header.push_back("categories better / worse");
+    psb::Table pairs(header);
+    const psb::Fold_selection first = psb::select_by_folds(models, psb::candidates_among(scores, {0}), metric);
+    for(std::size_t c = 1; c < candidates.size(); ++c)
+    {
+      const psb::Fold_selection pair = psb::select_by_folds(models, psb::candidates_among(scores, {0, c}), metric);
+      std::vector<std::string> row = {label(c), std::to_string(std::count(pair.chosen.begin(), pair.chosen.end(), 1u))};
+      for(std::size_t m = 0; m < methods.size(); ++m)
+      {
+        const psb::Scores v = pair.overall[m].mean();
+        row.push_back(psb::format(v.cd, 4));
+        for(int k : {psb::HD, psb::RI, psb::GCE, psb::LCE})
+          row.push_back(psb::format(v.value[k], 4));
+      }
+      int better = 0, worse = 0;
+      for(const std::string& category : categories)
+      {
+        double d = 0;
+        for(std::size_t m = 0; m < methods.size(); ++m)
+          d += pair.by_category[m].at(category).mean().value[metric] - first.by_category[m].at(category).mean().value[metric];
+        better += d < -1e-12;
+        worse += d > 1e-12;
+      }
+      row.push_back(std::to_string(better) + " / " + std::to_string(worse));
+      pairs.add_row(row);
+    }
+    pairs.print(report);
+  }
+
   report << "\n## Out of fold\n\n";
   psb::Table oof(psb::headline_header("method"));
   for(std::size_t m = 0; m < methods.size(); ++m)

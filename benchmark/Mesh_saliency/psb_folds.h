@@ -103,6 +103,14 @@ inline Fold_selection select_by_folds(const std::vector<int>& models, const Cand
   return r;
 }
 
+// `scores` restricted to the candidates `kept`, in that order.
+inline Candidate_scores candidates_among(const Candidate_scores& scores, const std::vector<std::size_t>& kept)
+{
+  Candidate_scores subset;
+  for(std::size_t c : kept) subset.push_back(scores[c]);
+  return subset;
+}
+
 // The headline metrics of the benchmark, in the order of its tables.
 inline std::vector<std::string> headline_header(const std::string& first)
 {

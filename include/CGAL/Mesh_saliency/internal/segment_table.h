@@ -159,43 +159,6 @@ public:
     }
   }
 
-  // Length of the contour `depth` face rings into segment s from its boundary with segment t:
-  // the edges between the faces `depth` and `depth + 1` rings in (0 where s ends before).
-  double offset_contour(std::size_t s, std::size_t t, Index depth, const Dual_graph& graph,
-                        Face_workspace& workspace) const
-  {
-    std::vector<Index> sources, ring;
-    for(Index f : faces_[s])
-      for(Index g : mesh_.face_neighbors[f])
-        if(g != no_index && segment_of_[g] == Index(t))
-        {
-          sources.push_back(f);
-          break;
-        }
-    if(sources.empty())
-      return 0;
-    workspace.mark.clear();
-    visit_faces(
-        graph, workspace, sources, [](Index) { return true; }, [&](Index g) { return segment_of_[g] == Index(s); },
-        [&](Index f, Index d) {
-          if(d == depth) ring.push_back(f);
-          else if(d == depth + 1) workspace.mark.insert(f);
-        },
-        depth + 1);
-    double length = 0;
-    for(Index f : ring)
-      for(int side = 0; side < 3; ++side)
-      {
-        const Index g = mesh_.face_neighbors[f][side];
-        if(g != no_index && workspace.mark.contains(g))
-        {
-          const auto& fv = mesh_.face_vertices[f];
-          length += distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
-        }
-      }
-    return length;
-  }
-
   // Minima rule: two segments whose shared boundary does not run along a concave crease are
   // not two parts. The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds
   // inwards, 0 where it is convex; a crease edge is more than `crease_factor` times as
@@ -223,15 +186,8 @@ public:
   // is the shared boundary's, not the side's whole perimeter: a neck between two pieces
   // counts even where the pieces also border others (measured: the whole perimeter gives
   // 1 - RI 0.132-0.134 instead of 0.129 on the development split).
-  // A short boundary is a part boundary only where the surface does not go on as a tube: when
-  // `tube_depth` > 0, it is kept only if, on one side at least, the contour `tube_depth` times
-  // its radius l / 2 pi away (in face rings) is at least `tube_widening` times as long as the
-  // boundary. Every cross-section of a long tube is short for the piece it cuts off, but a
-  // limb's root (where the body widens) or a neck (where both sides do) is where the
-  // surface's cross-section changes.
   std::size_t merge_weak_boundaries(double threshold, std::size_t automatic_budget, double crease_factor,
-                                    double protrusion_ratio, double tube_depth = 0, double tube_widening = 0,
-                                    const Dual_graph* graph = nullptr, Face_workspace* workspace = nullptr)
+                                    double protrusion_ratio, bool order_weak_by_size = false)
   {
     struct Boundary { double length = 0, concavity = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
@@ -251,33 +207,10 @@ public:
         }
     };
     Boundary all_edges;
-    double step_sum = 0; // face centroid to face centroid across the edges: the length of a face ring
-    auto centroid = [&](Index f) {
-      const auto& fv = mesh_.face_vertices[f];
-      return (1.0 / 3.0) * (mesh_.points[fv[0]] + mesh_.points[fv[1]] + mesh_.points[fv[2]]);
-    };
-    std::size_t edges = 0;
-    for_each_edge([&](Index f, Index g, double length, double concavity) {
+    for_each_edge([&](Index, Index, double length, double concavity) {
       all_edges.length += length;
       all_edges.concavity += length * concavity;
-      if(tube_depth > 0) step_sum += distance(centroid(f), centroid(g));
-      ++edges;
     });
-    const double ring_length = edges > 0 ? step_sum / double(edges) : 0.0;
-    const bool tube_rule = tube_depth > 0 && graph != nullptr && workspace != nullptr && ring_length > 0;
-    std::map<std::pair<Index, Index>, bool> widens; // by boundary, until a side changes
-    auto widens_on_a_side = [&](const std::pair<Index, Index>& sides, double length) {
-      const auto known = widens.find(sides);
-      if(known != widens.end())
-        return known->second;
-      const double rings = std::ceil(tube_depth * length / (2.0 * CGAL_PI) / ring_length);
-      const Index depth = Index((std::min)(rings, 1e6));
-      const bool wider = offset_contour(sides.first, sides.second, depth, *graph, *workspace) >= tube_widening * length ||
-                         offset_contour(sides.second, sides.first, depth, *graph, *workspace) >= tube_widening * length;
-      widens.emplace(sides, wider);
-      return wider;
-    };
-    const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
     // a boundary's score: the fraction of its length on crease edges, whose concavity is at
     // least `crease_factor` times the mesh's mean
     for_each_edge([&](Index f, Index g, double length, double concavity) {
@@ -307,10 +240,10 @@ public:
           if(round == 0 && score >= threshold)
             continue;
           const bool short_boundary = smaller_area * 4.0 * CGAL_PI >= protrusion_ratio * length * length;
-          if(round == 0 && short_boundary && (!tube_rule || widens_on_a_side(it->first, length)))
+          if(round == 0 && short_boundary)
             continue;
           const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
-          const std::pair<double, double> key{round == 0 ? score : score * std::sqrt(smaller), smaller};
+          const std::pair<double, double> key{round == 0 && !order_weak_by_size ? score : score * std::sqrt(smaller), smaller};
           if(key < weakest_key) { weakest_key = key; weakest = it; }
         }
       }
@@ -320,9 +253,6 @@ public:
       Index kept = weakest->first.first, gone = weakest->first.second;
       if(area_[gone] > area_[kept]) std::swap(kept, gone);
       merge_into(gone, kept);
-      for(auto it = widens.begin(); it != widens.end();)
-        it = (it->first.first == kept || it->first.second == kept || it->first.first == gone || it->first.second == gone)
-                 ? widens.erase(it) : std::next(it);
       std::map<std::pair<Index, Index>, Boundary> updated;
       for(const auto& [key, b] : boundaries)
       {

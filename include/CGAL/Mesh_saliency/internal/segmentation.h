@@ -53,8 +53,7 @@ struct Segmentation_settings
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
   double sub_part_growth_size = 0.5;    // MINIMA_RULE: a sub-part takes every face it reaches up to this times PR_min
   double sub_part_inner_depth = 0.5;    // MINIMA_RULE: the cut may move a sub-part's boundary inwards by this fraction of its depth
-  double tube_depth = 0;                // MINIMA_RULE: a short boundary is kept only where a side widens this many radii away; 0: always
-  double tube_widening = 1.5;           // MINIMA_RULE: ... to this many times the boundary's length
+  bool order_weak_by_size = false;      // MINIMA_RULE: weak boundaries merge by crease fraction times sqrt(size) too
   std::size_t parts_to_grow = 16;       // MINIMA_RULE: the main loop grows up to this many parts (twice a target count if more)
   double split_piece_size = 0.035;      // with a target above the segments found: pieces cut off are this fraction of the area
   bool seed_beyond_features = false;    // with a target: once the features are used up, seed at the most salient free vertex
@@ -510,8 +509,7 @@ inline void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<d
   if(merge_by_concavity)
     hierarchy.automatic = segments.merge_weak_boundaries(settings.crease_fraction, settings.maximum_number_of_segments,
                                                          settings.concavity_threshold, settings.protrusion_ratio,
-                                                         settings.tube_depth, settings.tube_widening, &graph,
-                                                         &cutter.workspace());
+                                                         settings.order_weak_by_size);
   else
   {
     // the paper's pipeline: the smallest segments join a neighbour while there are more than the budget
