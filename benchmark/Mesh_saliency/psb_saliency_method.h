@@ -47,10 +47,6 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "sub_part_fraction") s.sub_part_fraction = value;
     else if(name == "sub_part_growth_size") s.sub_part_growth_size = value;
     else if(name == "sub_part_inner_depth") s.sub_part_inner_depth = value;
-    else if(name == "parts_to_grow") s.parts_to_grow = std::size_t(value);
-    else if(name == "order_weak_by_size") s.order_weak_by_size = value != 0;
-    else if(name == "split_piece_size") s.split_piece_size = value;
-    else if(name == "seed_beyond_features") s.seed_beyond_features = value != 0;
     else if(name == "paper_variant") s.variant = value != 0 ? Segmentation_variant::PAPER : Segmentation_variant::MINIMA_RULE;
     else if(name == "number_of_rings") s.saliency.number_of_rings = int(value);
     else if(name == "protrusion_weight") s.saliency.protrusion_weight = value;

@@ -348,6 +348,20 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   return m;
 }
 
+// The number of mean edge lengths in `width` times the square root of the surface area: a
+// length relative to the shape's size, counted in the sampling's units (face or vertex rings).
+inline double rings_spanning(const Mesh_arrays& mesh, double width)
+{
+  if(mesh.number_of_faces == 0)
+    return 0;
+  double length_sum = 0;
+  for(const auto& fv : mesh.face_vertices)
+    for(int side = 0; side < 3; ++side)
+      length_sum += distance(mesh.points[fv[side]], mesh.points[fv[(side + 1) % 3]]);
+  const double mean_edge = length_sum / (3.0 * double(mesh.number_of_faces));
+  return mean_edge > 0 ? width * std::sqrt(mesh.total_area) / mean_edge : 0.0;
+}
+
 } // namespace internal
 } // namespace Mesh_saliency
 } // namespace CGAL

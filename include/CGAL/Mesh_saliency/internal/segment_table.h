@@ -187,7 +187,7 @@ public:
   // counts even where the pieces also border others (measured: the whole perimeter gives
   // 1 - RI 0.132-0.134 instead of 0.129 on the development split).
   std::size_t merge_weak_boundaries(double threshold, std::size_t automatic_budget, double crease_factor,
-                                    double protrusion_ratio, bool order_weak_by_size = false)
+                                    double protrusion_ratio)
   {
     struct Boundary { double length = 0, concavity = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
@@ -211,6 +211,7 @@ public:
       all_edges.length += length;
       all_edges.concavity += length * concavity;
     });
+    const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
     // a boundary's score: the fraction of its length on crease edges, whose concavity is at
     // least `crease_factor` times the mesh's mean
     for_each_edge([&](Index f, Index g, double length, double concavity) {
@@ -243,7 +244,7 @@ public:
           if(round == 0 && short_boundary)
             continue;
           const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
-          const std::pair<double, double> key{round == 0 && !order_weak_by_size ? score : score * std::sqrt(smaller), smaller};
+          const std::pair<double, double> key{round == 0 ? score : score * std::sqrt(smaller), smaller};
           if(key < weakest_key) { weakest_key = key; weakest = it; }
         }
       }

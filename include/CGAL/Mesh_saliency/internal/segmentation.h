@@ -53,10 +53,6 @@ struct Segmentation_settings
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
   double sub_part_growth_size = 0.5;    // MINIMA_RULE: a sub-part takes every face it reaches up to this times PR_min
   double sub_part_inner_depth = 0.5;    // MINIMA_RULE: the cut may move a sub-part's boundary inwards by this fraction of its depth
-  bool order_weak_by_size = false;      // MINIMA_RULE: weak boundaries merge by crease fraction times sqrt(size) too
-  std::size_t parts_to_grow = 16;       // MINIMA_RULE: the main loop grows up to this many parts (twice a target count if more)
-  double split_piece_size = 0.035;      // with a target above the segments found: pieces cut off are this fraction of the area
-  bool seed_beyond_features = false;    // with a target: once the features are used up, seed at the most salient free vertex
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -92,8 +88,6 @@ struct Segmentation_settings
       fail("sub_part_growth_size must be finite and non-negative");
     if(!(sub_part_inner_depth > 0 && sub_part_inner_depth <= 1))
       fail("sub_part_inner_depth must lie in (0, 1]");
-    if(parts_to_grow < 1)
-      fail("parts_to_grow must be at least 1");
     saliency.check(function_name);
   }
 };
@@ -147,15 +141,7 @@ private:
 // about 4,000 faces).
 inline unsigned automatic_fuzzy_region_depth(const Mesh_arrays& mesh, double width)
 {
-  if(mesh.number_of_faces == 0)
-    return 8;
-  double length_sum = 0;
-  for(const auto& fv : mesh.face_vertices)
-    for(int side = 0; side < 3; ++side)
-      length_sum += distance(mesh.points[fv[side]], mesh.points[fv[(side + 1) % 3]]);
-  const double mean_edge = length_sum / (3.0 * double(mesh.number_of_faces));
-  const double rings = mean_edge > 0 ? width * std::sqrt(mesh.total_area) / mean_edge : 0.0;
-  return unsigned(std::clamp(rings, 8.0, 1e6));
+  return unsigned(std::clamp(rings_spanning(mesh, width), 8.0, 1e6));
 }
 
 inline double area_of(const Mesh_arrays& mesh, const std::vector<Index>& faces)
@@ -308,11 +294,12 @@ inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& sa
 }
 
 // With a target count above the number of segments the pipeline found, pieces are cut from
-// the largest segments until there are as many, as sub-parts are: from the most salient
-// inner vertex not tried yet, a region takes every face it reaches up to `growth` (then grows
-// by part saliency, at most a third of the segment), and the minimum cut smooths its
-// boundary. A small piece at a salient tip costs the least agreement with a segmentation that
-// has one segment fewer (halving a segment costs the most). Where no vertex gives a piece,
+// the largest segments until there are as many: from the most salient inner vertex not tried
+// yet, a region takes every face it reaches up to the sliver size (at most a third of the
+// segment), and the minimum cut smooths its boundary. A small piece at a salient tip costs the
+// least agreement with a segmentation that has one segment fewer (measured on the development
+// split, out of fold, 1 - RI by model: 0.1143 with sliver-sized pieces, 0.1146 with 1 % of
+// the area, 0.1155 with PR_min / 2; halving a segment costs the most). Where no vertex gives a piece,
 // the region grown as it is, or else half the segment, or else one face, is taken: fewer
 // segments than asked are left only when every segment is one face.
 inline void split_to_count(const Mesh_arrays& mesh, const Dual_graph& graph, const std::vector<double>& saliency,
@@ -342,7 +329,7 @@ inline void split_to_count(const Mesh_arrays& mesh, const Dual_graph& graph, con
     if(seeds.size() > std::size_t(tries_per_cut)) seeds.resize(tries_per_cut);
     Growth_settings growth;
     growth.minimum_part_size = 1.0;
-    growth.maximum_area = (std::min)(segments.area(s) / 3.0, settings.split_piece_size * mesh.total_area);
+    growth.maximum_area = (std::min)(segments.area(s) / 3.0, settings.sliver_fraction * mesh.total_area);
     std::vector<Index> piece, fallback;
     for(Index seed : seeds)
     {
@@ -423,9 +410,7 @@ inline void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<d
   // target), so that the target only decides where the merging stops.
   const std::size_t target = settings.number_of_segments;
   const bool merge_by_concavity = settings.variant == Segmentation_variant::MINIMA_RULE;
-  const std::size_t growth_budget = merge_by_concavity
-                                        ? (std::max)(settings.parts_to_grow, 2 * target)
-                                        : (std::max)(settings.maximum_number_of_segments, target);
+  const std::size_t growth_budget = (std::max)(settings.maximum_number_of_segments, (merge_by_concavity ? 2 : 1) * target);
   std::vector<char> used(mesh.number_of_vertices, 0);
   Growth_settings growth;
   growth.minimum_part_size = settings.minimum_part_size;
@@ -439,16 +424,6 @@ inline void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<d
     std::vector<Index> candidates;
     for(Index v : features)
       if(!used[v] && vertex_is_free(v)) candidates.push_back(v);
-    if(candidates.empty() && target > 0 && settings.seed_beyond_features)
-    {
-      // A target count asks for more parts than there are features: seed at the most
-      // salient free vertex instead.
-      Index best = no_index;
-      for(std::size_t v = 0; v < mesh.number_of_vertices; ++v)
-        if(!used[v] && vertex_is_free(Index(v)) && (best == no_index || saliency[v] > saliency[best]))
-          best = Index(v);
-      if(best != no_index) candidates.push_back(best);
-    }
     if(candidates.empty() || remaining_faces == 0)
       break;
 
@@ -508,8 +483,7 @@ inline void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<d
   for(std::size_t f = 0; f < n; ++f) hierarchy.leaf_of[f] = leaf[segment_of[f]];
   if(merge_by_concavity)
     hierarchy.automatic = segments.merge_weak_boundaries(settings.crease_fraction, settings.maximum_number_of_segments,
-                                                         settings.concavity_threshold, settings.protrusion_ratio,
-                                                         settings.order_weak_by_size);
+                                                         settings.concavity_threshold, settings.protrusion_ratio);
   else
   {
     // the paper's pipeline: the smallest segments join a neighbour while there are more than the budget
