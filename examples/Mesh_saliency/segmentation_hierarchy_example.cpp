@@ -5,7 +5,7 @@
 // It uses a generated body with a head, arms and legs.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
 
 #include <CGAL/saliency_segmentation.h>
 #include <CGAL/Mesh_saliency/color.h>
