@@ -57,35 +57,44 @@ public:
   }
 
   // Splits every segment into its edge-connected pieces; the largest piece keeps the id.
-  // (Walks each segment's own faces: face_components() would walk the whole mesh per segment.)
   void split_disconnected(const Dual_graph& graph, Face_workspace& workspace)
   {
-    const std::size_t existing = faces_.size();
-    std::vector<std::vector<Index>> pieces;
     workspace.mark.clear();
+    const std::size_t existing = faces_.size();
     for(std::size_t s = 0; s < existing; ++s)
+      split_disconnected(s, graph, workspace, false);
+  }
+
+  // Splits segment s into its edge-connected pieces, the largest keeping the id; returns the
+  // ids of the others. (Walks the segment's own faces: face_components() would walk the
+  // whole mesh.)
+  std::vector<std::size_t> split_disconnected(std::size_t s, const Dual_graph& graph, Face_workspace& workspace,
+                                              bool clear_marks = true)
+  {
+    if(clear_marks)
+      workspace.mark.clear();
+    std::vector<std::vector<Index>> pieces;
+    for(Index f : faces_[s])
     {
-      pieces.clear();
-      for(Index f : faces_[s])
-      {
-        if(workspace.mark.contains(f))
-          continue;
-        pieces.emplace_back();
-        visit_faces(
-            graph, workspace, std::vector<Index>{f}, [](Index) { return true; },
-            [&](Index g) { return segment_of_[g] == Index(s); },
-            [&](Index g, Index) {
-              workspace.mark.insert(g);
-              pieces.back().push_back(g);
-            });
-      }
-      if(pieces.size() < 2)
+      if(workspace.mark.contains(f))
         continue;
-      std::stable_sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
-      for(std::size_t i = 1; i < pieces.size(); ++i)
-        split_off(s, std::move(pieces[i]));
-      prune(s);
+      pieces.emplace_back();
+      visit_faces(
+          graph, workspace, std::vector<Index>{f}, [](Index) { return true; },
+          [&](Index g) { return segment_of_[g] == Index(s); },
+          [&](Index g, Index) {
+            workspace.mark.insert(g);
+            pieces.back().push_back(g);
+          });
     }
+    std::vector<std::size_t> added;
+    if(pieces.size() < 2)
+      return added;
+    std::stable_sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    for(std::size_t i = 1; i < pieces.size(); ++i)
+      added.push_back(split_off(s, std::move(pieces[i])));
+    prune(s);
+    return added;
   }
   std::size_t number_alive() const
   {

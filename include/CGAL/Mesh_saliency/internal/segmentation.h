@@ -306,18 +306,28 @@ inline void split_to_count(const Mesh_arrays& mesh, const Dual_graph& graph, con
                            const Segmentation_settings& settings, std::size_t count, Part_cutter& cutter,
                            Segment_table& segments, const std::vector<Index>& segment_of)
 {
-  if(segments.number_alive() >= count)
+  std::size_t alive = segments.number_alive();
+  if(alive >= count)
     return;
+  // the largest segments first: a heap of (area, id), entries dropped when stale
+  std::vector<std::pair<double, std::size_t>> heap;
+  auto push = [&](std::size_t t) {
+    if(segments.faces(t).size() > 1)
+    {
+      heap.emplace_back(segments.area(t), t);
+      std::push_heap(heap.begin(), heap.end());
+    }
+  };
+  for(std::size_t t = 0; t < segments.size(); ++t) push(t);
   std::vector<char> tried(mesh.number_of_vertices, 0);
   constexpr int tries_per_cut = 8;
-  while(segments.number_alive() < count)
+  while(alive < count && !heap.empty())
   {
-    std::size_t s = no_index;
-    for(std::size_t t = 0; t < segments.size(); ++t)
-      if(segments.faces(t).size() > 1 && (s == no_index || segments.area(t) > segments.area(s)))
-        s = t;
-    if(s == no_index)
-      return;
+    std::pop_heap(heap.begin(), heap.end());
+    const auto [area, s] = heap.back();
+    heap.pop_back();
+    if(area != segments.area(s) || segments.faces(s).size() < 2)
+      continue; // stale
     const auto in_segment = [&](Index f) { return segment_of[f] == Index(s); };
     const std::size_t size = segments.faces(s).size();
     std::vector<Index> seeds;
@@ -353,9 +363,13 @@ inline void split_to_count(const Mesh_arrays& mesh, const Dual_graph& graph, con
       if(piece.empty() || piece.size() >= size)
         piece.assign(1, segments.faces(s).front()); // a few faces without an inner vertex
     }
-    segments.split_off(s, std::move(piece));
+    const std::size_t cut = segments.split_off(s, std::move(piece));
     segments.prune(s);
-    segments.split_disconnected(graph, cutter.workspace()); // the cut may leave the rest in pieces
+    std::vector<std::size_t> changed = segments.split_disconnected(s, graph, cutter.workspace()); // the rest may be in pieces
+    changed.push_back(s);
+    changed.push_back(cut);
+    alive += changed.size() - 1;
+    for(std::size_t t : changed) push(t);
   }
 }
 
