@@ -1,0 +1,88 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_IO_INTERNAL_READ_STEPS_H
+#define CGAL_MESH_SALIENCY_IO_INTERNAL_READ_STEPS_H
+
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+// The steps of CGAL::Polygon_mesh_processing::IO::read_polygon_mesh() (read the soup, repair,
+// orient, check, convert), done here because that function reads from a file name only and
+// does not say what it changed. The mesh is first read as it is, so that a file that is a
+// valid polygon mesh gives exactly what CGAL::IO::read_polygon_mesh() gives.
+template <class PolygonMesh, class Error, class Direct, class Soup>
+std::vector<std::string> read_and_repair(PolygonMesh& g, const std::string& name, bool repair, bool triangulate,
+                                         Direct direct, Soup soup)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Point = typename boost::property_traits<
+    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
+  std::vector<std::string> notes;
+  if(!direct(g))
+  {
+    CGAL::clear(g);
+    if(!repair)
+      throw Error(name + ": CGAL's reader cannot make a polygon mesh of it (malformed, or its faces are not a "
+                         "consistently oriented 2-manifold)");
+    std::vector<Point> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    if(!soup(points, polygons))
+      throw Error(name + ": CGAL's reader cannot read it, not even as a polygon soup");
+    const std::size_t points_read = points.size(), polygons_read = polygons.size();
+    PMP::repair_polygon_soup(points, polygons);
+    std::string note = "not a polygon mesh as it is: read as a polygon soup of " + std::to_string(points_read) +
+                       " points and " + std::to_string(polygons_read) + " polygons and repaired (";
+    note += std::to_string(points_read - points.size()) + " duplicate or unused points and " +
+            std::to_string(polygons_read - polygons.size()) + " degenerate or duplicate polygons removed)";
+    notes.push_back(note);
+    const std::vector<std::vector<std::size_t>> before = polygons;
+    const std::size_t points_before = points.size();
+    const bool manifold = PMP::orient_polygon_soup(points, polygons);
+    std::size_t reversed = 0;
+    for(std::size_t i = 0; i < polygons.size() && i < before.size(); ++i)
+      reversed += polygons[i] != before[i];
+    notes.push_back("soup oriented: " + std::to_string(reversed) + " polygons changed" +
+                    (manifold ? std::string()
+                              : ", " + std::to_string(points.size() - points_before) +
+                                  " points duplicated at non-manifold vertices or edges"));
+    if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+      throw Error(name + ": even repaired and oriented, its polygons do not make a polygon mesh");
+    PMP::polygon_soup_to_polygon_mesh(points, polygons, g);
+  }
+  if(triangulate && !CGAL::is_triangle_mesh(g))
+  {
+    std::size_t polygonal = 0;
+    for(auto f : faces(g))
+      polygonal += CGAL::halfedges_around_face(halfedge(f, g), g).size() != 3;
+    if(!PMP::triangulate_faces(g))
+      throw Error(name + ": its non-triangular faces cannot be triangulated");
+    notes.push_back(std::to_string(polygonal) + " non-triangular faces triangulated");
+  }
+  return notes;
+}
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_IO_INTERNAL_READ_STEPS_H
