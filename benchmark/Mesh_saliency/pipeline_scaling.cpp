@@ -25,6 +25,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 
+#include <CGAL/Mesh_saliency/IO/read_mesh.h>
 #include <CGAL/Mesh_saliency/evaluation.h>
 #include <CGAL/Mesh_saliency/shapes.h>
 
@@ -305,8 +306,9 @@ int run_one(const Source& source, int size)
     }
     else
     {
-      if(!CGAL::IO::read_polygon_mesh(source.file, mesh) || !CGAL::is_triangle_mesh(mesh))
-        throw std::runtime_error("cannot read a triangle mesh from " + source.file);
+      ms::read_polygon_mesh_checked(source.file, mesh);
+      if(!CGAL::is_triangle_mesh(mesh))
+        throw std::runtime_error(source.file + ": not a triangle mesh");
       for(int s = 0; s < size; ++s)
         CGAL::Subdivision_method_3::Loop_subdivision(mesh);
       set_ids(mesh);

@@ -12,6 +12,7 @@
 #include "psb_report.h"
 #include "psb_timing.h"
 
+#include <CGAL/Mesh_saliency/IO/read_mesh.h>
 #include <CGAL/Mesh_saliency/evaluation.h>
 #include <CGAL/Mesh_saliency/seg_io.h>
 
@@ -107,8 +108,14 @@ Mesh read_mesh(const std::string& path)
   Mesh m;
   if(!std::filesystem::exists(path))
     throw std::runtime_error(path + ": no such file");
-  if(!CGAL::IO::read_polygon_mesh(path, m))
-    throw std::runtime_error(path + ": cannot read the mesh");
+  try
+  {
+    MS::read_polygon_mesh_checked(path, m);
+  }
+  catch(const MS::Mesh_read_error& e)
+  {
+    throw std::runtime_error(path + ": cannot read the mesh: " + e.what());
+  }
   if(faces(m).empty())
     throw std::runtime_error(path + ": the mesh has no face");
   if(!CGAL::is_triangle_mesh(m))

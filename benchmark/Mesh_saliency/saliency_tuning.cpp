@@ -10,6 +10,7 @@
 #include <CGAL/IO/OFF.h>
 
 #include <CGAL/mesh_saliency.h>
+#include <CGAL/Mesh_saliency/IO/read_mesh.h>
 #include <CGAL/Mesh_saliency/seg_io.h>
 
 #include <algorithm>
@@ -107,9 +108,15 @@ int main(int argc, char* argv[])
   {
     Mesh mesh;
     const fs::path off = fs::path(data) / "off" / (std::to_string(id) + ".off");
-    if(!CGAL::IO::read_OFF(off.string(), mesh) || !CGAL::is_triangle_mesh(mesh))
+    try
     {
-      std::cerr << "model " << id << ": cannot read " << off << ", skipped\n";
+      CGAL::Mesh_saliency::read_polygon_mesh_checked(off.string(), mesh);
+      if(!CGAL::is_triangle_mesh(mesh))
+        throw CGAL::Mesh_saliency::Mesh_read_error(off.string() + ": not a triangle mesh");
+    }
+    catch(const CGAL::Mesh_saliency::Mesh_read_error& e)
+    {
+      std::cerr << "model " << id << ": " << e.what() << ", skipped\n";
       continue;
     }
     std::vector<Mesh::Face_index> face_of(mesh.faces().begin(), mesh.faces().end());

@@ -14,6 +14,7 @@
 #include <CGAL/Real_timer.h>
 
 #include <CGAL/mesh_saliency.h>
+#include <CGAL/Mesh_saliency/IO/read_mesh.h>
 #include <CGAL/Mesh_saliency/shapes.h>
 
 #include <malloc.h>
@@ -144,9 +145,15 @@ int main(int argc, char* argv[])
   if(!file.empty())
   {
     Mesh mesh;
-    if(!CGAL::IO::read_polygon_mesh(file, mesh) || !CGAL::is_triangle_mesh(mesh))
+    try
     {
-      std::cerr << "Error: cannot read a triangle mesh from " << file << "\n";
+      CGAL::Mesh_saliency::read_polygon_mesh_checked(file, mesh);
+      if(!CGAL::is_triangle_mesh(mesh))
+        throw CGAL::Mesh_saliency::Mesh_read_error(file + ": not a triangle mesh");
+    }
+    catch(const CGAL::Mesh_saliency::Mesh_read_error& e)
+    {
+      std::cerr << "Error: " << e.what() << "\n";
       return EXIT_FAILURE;
     }
     for(int s = 0; s <= subdivisions; ++s)

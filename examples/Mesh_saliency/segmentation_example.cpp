@@ -4,12 +4,11 @@
 // Without arguments it uses a generated body with a head, arms and legs.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Real_timer.h>
 
 #include <CGAL/saliency_segmentation.h>
+#include <CGAL/Mesh_saliency/IO/read_mesh.h>
 #include <CGAL/Mesh_saliency/color.h>
 #include <CGAL/Mesh_saliency/seg_io.h>
 #include <CGAL/Mesh_saliency/shapes.h>
@@ -29,15 +28,17 @@ int main(int argc, char* argv[])
   Mesh mesh;
   if(argc > 1)
   {
-    if(!CGAL::IO::read_polygon_mesh(argv[1], mesh))
+    // A file that is not a polygon mesh as it is (a polygon soup) is repaired and oriented,
+    // polygons are triangulated; a file that cannot be read is refused with the problem named.
+    try
     {
-      std::cerr << "Error: cannot read a polygon mesh from " << argv[1] << "\n";
-      return EXIT_FAILURE;
+      for(const std::string& note : ms::read_polygon_mesh_checked(argv[1], mesh, {true, true}))
+        std::cout << argv[1] << ": " << note << "\n";
     }
-    if(!CGAL::is_triangle_mesh(mesh))
+    catch(const ms::Mesh_read_error& e)
     {
-      std::cout << "The mesh has non-triangular faces: triangulating them.\n";
-      CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
+      std::cerr << "Error: " << e.what() << "\n";
+      return EXIT_FAILURE;
     }
   }
   else

@@ -8,24 +8,24 @@
 // benchmark metrics and .seg round trip, on a Surface_mesh or a Polyhedron_3. Built with
 // -fsanitize=fuzzer,address,undefined by build.sh; run by run_fuzzer.sh.
 //
-// The input is an OFF file, read by CGAL::IO::read_OFF() into a Surface_mesh, or as a polygon
-// soup then made a Polyhedron_3 when it is a valid polygon mesh; its last byte also picks the options (mesh type, number of rings,
-// target number of segments, removed faces), so that the mutator explores them too.
+// The input is an OFF file (any variant: COFF, NOFF, STCOFF, 4OFF, nOFF, binary), read into a
+// Surface_mesh by the shipped programs' reading path, read_OFF_checked() (the strict check, then
+// CGAL's reader), and copied into a Polyhedron_3 for half of the inputs; its last byte also
+// picks the options (mesh type, repair and triangulation, number of rings, target number of
+// segments, removed faces), so that the mutator explores them too.
 // A finding is a sanitizer report, a crash, or a broken contract, reported by abort():
 // an exception other than std::invalid_argument (or Seg_io_error from the .seg reader), a
 // saliency value that is not a finite number in [0, 1], a face without segment or with an id
 // out of range, a segment that is not edge-connected, or a metric outside its range.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/OFF.h>
-#include <CGAL/IO/OFF/File_scanner_OFF.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
-#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
+
+#include <CGAL/Mesh_saliency/IO/read_mesh.h>
 
 #include <CGAL/Mesh_saliency/evaluation.h>
 #include <CGAL/Mesh_saliency/seg_io.h>
@@ -65,70 +65,6 @@ void require(bool ok, const std::string& what)
 {
   if(!ok)
     broken(what);
-}
-
-// CGAL's OFF readers allocate what the header and each face's vertex count announce before
-// reading the data: "OFF 999999999 1 0", or a face of 6.1e10 vertices, is an out-of-memory
-// in CGAL, not in this package (ASan's operator new aborts on it whatever its options). So a
-// first pass with CGAL's own OFF scanner, making the reader's calls in the reader's order
-// (CGAL/IO/OFF.h, read_OFF()), skips inputs announcing more elements than there are bytes,
-// and those that reach a known bug of the scanner.
-bool fit_for_cgal_reader(const std::string& bytes)
-{
-  // CGAL 5.5 parses binary OFF headers with a signed multiplication that overflows on garbage
-  // counts (CGAL/IO/OFF/File_header_OFF_impl.h:404): binary OFF is not fuzzed.
-  if(bytes.find("BINARY") != std::string::npos)
-    return false;
-  std::istringstream is(bytes);
-  CGAL::File_scanner_OFF scanner(is, false);
-  if(is.fail())
-    return true; // the reader fails there too, before allocating
-  const std::size_t limit = bytes.size();
-  if(scanner.size_of_vertices() > limit || scanner.size_of_facets() > limit)
-    return false;
-  // CGAL 5.5's scanner reads past the end of a malformed vertex line of COFF or STOFF
-  // (File_scanner_OFF::scan_color(), scan_texture(): entries[first_color_index] and so on), a
-  // heap overflow in CGAL, not in this package: only plain OFF (and 4OFF, nOFF) is fuzzed.
-  if(scanner.has_textures() || scanner.has_colors() || scanner.has_normals())
-    return false;
-  for(std::size_t i = 0; i < scanner.size_of_vertices(); ++i)
-  {
-    double x = 0, y = 0, z = 0, w = 0;
-    scanner.scan_vertex(x, y, z, w);
-    if(scanner.has_normals())
-      scanner.scan_normal(x, y, z);
-    if(scanner.has_vcolors())
-    {
-      unsigned char r = 0, g = 0, b = 0;
-      scanner.scan_color(r, g, b);
-    }
-    if(scanner.has_textures())
-      scanner.scan_texture(x, y);
-    if(!is.good())
-      return true;
-  }
-  for(std::size_t i = 0; i < scanner.size_of_facets(); ++i)
-  {
-    std::size_t no = std::size_t(-1);
-    scanner.scan_facet(no, i);
-    if((!is.eof() && !is.good()) || no == std::size_t(-1))
-      return true;
-    if(no > limit)
-      return false;
-    for(std::size_t j = 0; j < no; ++j)
-    {
-      std::size_t id = 0;
-      scanner.scan_facet_vertex_index(id, j + 1, i);
-      if(!is)
-        return true;
-    }
-    if(scanner.has_fcolors())
-    {
-      unsigned char r = 0, g = 0, b = 0;
-      scanner.scan_color(r, g, b);
-    }
-  }
-  return true;
 }
 
 template <class Mesh>
@@ -258,44 +194,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if(size == 0 || size > 16384)
     return 0;
   const std::string bytes(reinterpret_cast<const char*>(data), size);
-  try
-  {
-    if(!fit_for_cgal_reader(bytes))
-      return 0;
-  }
-  catch(const std::exception&)
-  {
-    return 0;
-  }
   const std::uint8_t knob = data[size - 1];
-  std::istringstream in(bytes);
+  // The programs' own reading path: the strict OFF check, then CGAL's reader, then the
+  // optional repair and triangulation. Any exception but the refusal is a finding.
+  ms::Mesh_read_options options;
+  options.repair = (knob & 0x10) != 0;
+  options.triangulate = (knob & 0x20) != 0;
   Surface_mesh sm;
-  Polyhedron p;
-  // CGAL's readers may also throw on malformed text: a negative vertex count in a face
-  // becomes a huge std::size_t and std::vector::resize() throws std::length_error.
   try
   {
-    if(knob & 4)
-    {
-      // Not CGAL::IO::read_OFF(in, p): with CGAL's assertions on, CGAL 5.5's Polyhedron_3
-      // reader terminates on some malformed facets (its incremental builder asserts in its
-      // destructor after an input error). The soup reader is the one Surface_mesh uses.
-      std::vector<Kernel::Point_3> points;
-      std::vector<std::vector<std::size_t>> polygons;
-      if(!CGAL::IO::read_OFF(in, points, polygons) ||
-         !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-        return 0;
-      CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, p);
-    }
-    else if(!CGAL::IO::read_OFF(in, sm))
-      return 0;
+    ms::read_OFF_checked(bytes, "fuzz.off", sm, options);
   }
-  catch(const std::exception&)
+  catch(const ms::Mesh_read_error& e)
   {
+    require(std::string(e.what()).rfind("fuzz.off: ", 0) == 0, "refusal without the file name");
+    require(sm.is_empty(), "mesh not empty after a refusal");
     return 0;
   }
+  require(CGAL::is_valid_polygon_mesh(sm), "the reader gave an invalid polygon mesh");
+  require(!options.triangulate || CGAL::is_triangle_mesh(sm), "faces left untriangulated");
   if(knob & 4)
+  {
+    Polyhedron p;
+    CGAL::copy_face_graph(sm, p);
     run(p, knob, bytes);
+  }
   else
   {
     if((knob & 0xC0) == 0xC0) // removed faces, no collect_garbage(): a clear error expected

@@ -9,8 +9,9 @@
 #   test/fuzz/make_seeds.sh DIR
 # Each OFF seed is written with several last bytes, which pick the fuzzer's options
 # (see fuzz_pipeline.cpp): 'A' Surface_mesh, 2 rings; 'E' Polyhedron_3, 2 rings;
-# 'M' Polyhedron_3, 2 rings, 5 segments wanted; 'Z' Surface_mesh, 3 rings, 6 segments;
-# byte 0xC1 a Surface_mesh with removed faces.
+# 'M' Polyhedron_3, 2 rings, 5 segments wanted; 'Z' Surface_mesh, 3 rings, 6 segments, soup
+# repair; 'q' Surface_mesh, 2 rings, repair and triangulation; byte 0xC1 a Surface_mesh with
+# removed faces. The OFF variants (COFF, NOFF, STCOFF, 4OFF, nOFF, binary) are seeds too.
 set -euo pipefail
 dir=${1:?usage: make_seeds.sh DIR}
 mkdir -p "$dir"
@@ -19,7 +20,7 @@ seed() # name, OFF text on stdin
 {
   local text
   text=$(cat)
-  for knob in A E M Z $'\xc1'; do
+  for knob in A E M Z q $'\xc1'; do
     printf '%s\n%s' "$text" "$knob" > "$dir/$1_$(printf '%s' "$knob" | od -An -tx1 | tr -d ' \n').off"
   done
 }
@@ -190,6 +191,106 @@ awk 'BEGIN {
   for(k = 0; k < 2; ++k) printf "%d 0 0\n%d 0 0\n%d 1 0\n%d 0 1\n", 3 * k, 3 * k + 1, 3 * k, 3 * k;
   for(k = 0; k < 2; ++k) { o = 4 * k; printf "3 %d %d %d\n3 %d %d %d\n3 %d %d %d\n3 %d %d %d\n", o, o+2, o+1, o, o+1, o+3, o, o+3, o+2, o+1, o+2, o+3; }
 }' | seed two_components
+
+# The OFF variants, ASCII: colours (RGB integers, RGBA fractions, colour-map indices, on
+# vertices and faces), normals, texture coordinates with colours, homogeneous coordinates,
+# a dimension, comments.
+tetrahedron_faces='3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3'
+seed coff <<END
+COFF
+4 4 0
+0 0 0 255 0 0
+1 0 0 0 255 0
+0 1 0 0 0 255
+0 0 1 9 9 9
+$tetrahedron_faces
+END
+seed coff_rgba_faces <<'END'
+COFF
+4 4 0
+0 0 0 1 0 0 1
+1 0 0 0 0.5 0 1
+0 1 0 0 0 1 1
+0 0 1 .1 .2 .3 1
+3 0 2 1 7
+3 0 1 3 8
+3 0 3 2 9
+3 1 2 3 148
+END
+seed noff <<END
+NOFF
+4 4 0
+0 0 0 0 0 -1
+1 0 0 0 0 -1
+0 1 0 0 0 -1
+0 0 1 1 1 1
+$tetrahedron_faces
+END
+seed stcoff <<END
+STCOFF
+4 4 0
+0 0 0 255 0 0 0 0
+1 0 0 0 255 0 1 0
+0 1 0 0 0 255 0 1
+0 0 1 9 9 9 1 1
+$tetrahedron_faces
+END
+seed stcnoff <<END
+STCNOFF
+4 4 0
+0 0 0 0 0 -1 1 0 0 0 0
+1 0 0 0 0 -1 0 1 0 1 0
+0 1 0 0 0 -1 0 0 1 0 1
+0 0 1 1 1 1 1 1 1 1 1
+$tetrahedron_faces
+END
+seed stoff <<END
+STOFF
+4 4 0
+0 0 0 0 0
+1 0 0 1 0
+0 1 0 0 1
+0 0 1 1 1
+$tetrahedron_faces
+END
+seed 4off <<END
+4OFF
+4 4 0
+0 0 0 2
+2 0 0 2
+0 2 0 2
+0 0 2 2
+$tetrahedron_faces
+END
+seed noff_dimension <<END
+# a comment
+nOFF # after the keyword
+3 4 4 6
+0 0 0 # a point
+1 0 0
+
+0 1 0
+0 0 1
+$tetrahedron_faces
+END
+
+# Binary OFF as CGAL 5.5's reader takes it: big-endian int32 counts, float32 coordinates,
+# per face its size and indices. Written with printf: NUL bytes do not survive $(cat).
+bseed() # name, header keyword, printf format of the counts and data
+{
+  for knob in A E Z q; do
+    { printf '%s BINARY\n' "$2"; printf "$3"; printf '%s' "$knob"; } > "$dir/$1_$(printf '%s' "$knob" | od -An -tx1 | tr -d ' \n').off"
+  done
+}
+zero='\0\0\0\0'; one='\77\200\0\0'; two='\100\0\0\0'; three='\0\0\0\3'; four='\0\0\0\4'
+faces="$three$zero\0\0\0\2\0\0\0\1$three$zero\0\0\0\1$three$three$zero$three\0\0\0\2$three\0\0\0\1\0\0\0\2$three"
+bseed binary OFF "$four$four$zero$zero$zero$zero$one$zero$zero$zero$one$zero$zero$zero$one$faces"
+bseed binary_noff NOFF "$four$four$zero$zero$zero$zero$zero$one$one$zero$zero$zero$zero$one$zero$one$zero$zero$zero$one$zero$zero$one$zero$zero$one$faces"
+bseed binary_4off 4OFF "$four$four$zero$zero$zero$zero$two$two$zero$zero$two$zero$two$zero$two$zero$zero$two$two$faces"
+bseed binary_ndim nOFF "$three$four$four$zero$zero$zero$zero$one$zero$zero$zero$one$zero$zero$zero$one$faces"
 
 # A .seg-like input: the pipeline also reads the bytes as a .seg file.
 printf '0\n1\n1\n0\n' > "$dir/seg_like.off"

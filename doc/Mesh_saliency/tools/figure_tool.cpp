@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <CGAL/mesh_saliency.h>
+#include <CGAL/Mesh_saliency/IO/read_mesh.h>
 #include <CGAL/Mesh_saliency/color.h>
 #include <CGAL/Mesh_saliency/seg_io.h>
 #include <CGAL/Mesh_saliency/shapes.h>
@@ -71,13 +72,15 @@ int usage()
 
 bool read_mesh(const std::string& file, Mesh& mesh)
 {
-  if(!CGAL::IO::read_polygon_mesh(file, mesh))
+  try
   {
-    std::cerr << "Error: cannot read a polygon mesh from " << file << "\n";
+    CGAL::Mesh_saliency::read_polygon_mesh_checked(file, mesh, {false, true});
+  }
+  catch(const CGAL::Mesh_saliency::Mesh_read_error& e)
+  {
+    std::cerr << "Error: " << e.what() << "\n";
     return false;
   }
-  if(!CGAL::is_triangle_mesh(mesh))
-    CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
   return true;
 }
 

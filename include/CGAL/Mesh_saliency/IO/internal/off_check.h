@@ -63,12 +63,15 @@ private:
   static bool space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
   static bool digit(char c) { return c >= '0' && c <= '9'; }
 
+  // Positions asked for only grow: counting from the last one keeps the check linear.
+  mutable std::size_t counted_ = 0, lines_ = 1;
   std::size_t line_of(std::size_t pos) const
   {
-    std::size_t n = 1;
-    for(std::size_t i = 0; i < pos && i < s_.size(); ++i)
-      n += s_[i] == '\n';
-    return n;
+    if(pos < counted_)
+      counted_ = 0, lines_ = 1;
+    for(; counted_ < pos && counted_ < s_.size(); ++counted_)
+      lines_ += s_[counted_] == '\n';
+    return lines_;
   }
   std::string at_line(std::size_t pos) const { return "line " + std::to_string(line_of(pos)); }
 
@@ -97,7 +100,7 @@ private:
     }
   }
 
-  // A decimal count of at most 9 digits (CGAL reads counts as int).
+  // A decimal count that fits in an int, as CGAL reads it.
   bool count(std::uint64_t& value, const char* what, std::string& why)
   {
     while(p_ < s_.size() && space(s_[p_]))
@@ -116,12 +119,12 @@ private:
             (token.size() > 0 && token[0] == '-' ? " (negative)" : "");
       return false;
     }
-    if(p_ - begin > 9)
+    value = p_ - begin > 10 ? std::uint64_t(-1) : std::strtoull(token.c_str(), nullptr, 10);
+    if(value > 2147483647)
     {
-      why = "the header's " + std::string(what) + " count " + shown(token) + " is too large";
+      why = "the header's " + std::string(what) + " count " + shown(token) + " is too large for an int";
       return false;
     }
-    value = std::strtoull(token.c_str(), nullptr, 10);
     return true;
   }
 
@@ -253,7 +256,7 @@ private:
              " faces: a count is negative";
     if(e < 0 || e >= (1 << 30))
       return "binary header's edge count " + std::to_string(e) +
-             " overflows CGAL 5.5's header parser (2 * edges as int)";
+             " is out of [0, 2^30): CGAL 5.5's header parser computes 2 * edges as int";
     vertices_ = std::uint64_t(v);
     faces_ = std::uint64_t(f);
     // The smallest face takes 16 bytes: its size and three indices.
@@ -311,14 +314,15 @@ private:
     std::vector<bool> integral; // written without '.', exponent or sign
   };
 
-  std::string next_line(Line& line, const std::string& what)
+  std::string next_line(Line& line, const char* element, std::uint64_t index)
   {
+    auto what = [&] { return kind_ + " " + element + " " + std::to_string(index); };
     skip_comments();
     line.begin = p_;
     line.values.clear();
     line.integral.clear();
     if(p_ == s_.size())
-      return "the file ends before " + what;
+      return "the file ends before " + what();
     std::size_t end = s_.find('\n', p_);
     if(end == std::string::npos)
       end = s_.size();
@@ -339,11 +343,11 @@ private:
       const std::string token = s_.substr(t, q - t);
       bool integral = true;
       if(!plain_number(token, integral))
-        return what + " (" + at_line(line.begin) + ") has " + shown(token) + ", not a number";
+        return what() + " (" + at_line(line.begin) + ") has " + shown(token) + ", not a number";
       errno = 0;
       const double d = std::strtod(token.c_str(), nullptr);
       if(errno == ERANGE || !std::isfinite(d))
-        return what + " (" + at_line(line.begin) + ") has " + shown(token) + ", out of the range of double";
+        return what() + " (" + at_line(line.begin) + ") has " + shown(token) + ", out of the range of double";
       line.values.push_back(d);
       line.integral.push_back(integral);
     }
@@ -416,70 +420,68 @@ private:
     Line line;
     for(std::uint64_t i = 0; i < vertices_; ++i)
     {
-      const std::string what = kind_ + " vertex " + std::to_string(i);
-      std::string why = next_line(line, what);
+      std::string why = next_line(line, "vertex", i);
       if(!why.empty())
         return why;
       const std::size_t n = line.values.size();
-      const std::string where = kind_ + " vertex line " + std::to_string(line_of(line.begin));
+      auto where = [&] { return kind_ + " vertex line " + std::to_string(line_of(line.begin)); };
       if(!colors_)
       {
         if(n != fixed)
-          return where + " has " + std::to_string(n) + " values, expected " + std::to_string(fixed);
+          return where() + " has " + std::to_string(n) + " values, expected " + std::to_string(fixed);
       }
       else
       {
         const std::size_t c = n >= fixed ? n - fixed : std::size_t(-1);
         if(c == std::size_t(-1) || c == 2 || c > 4)
-          return where + " has " + std::to_string(n) + " values, expected " + std::to_string(fixed) + " plus " +
+          return where() + " has " + std::to_string(n) + " values, expected " + std::to_string(fixed) + " plus " +
                  colour_counts() + " for the colour";
         if(vertex_colors != std::size_t(-1) && c != vertex_colors)
-          return where + " has " + std::to_string(c) + " colour values, the vertex lines before it " +
+          return where() + " has " + std::to_string(c) + " colour values, the vertex lines before it " +
                  std::to_string(vertex_colors);
         vertex_colors = c;
         if(c > 0 && !fit_color(line.values, base + normal, c))
-          return where + " has a colour value outside [0, 255] (or [0, 1] as fractions)";
+          return where() + " has a colour value outside [0, 255] (or [0, 1] as fractions)";
       }
       if(h && (line.values[3] == 0 || (normals_ && line.values[7] == 0) || (textures_ && line.values[n - 1] == 0)))
-        return where + " has a homogeneous coordinate 0";
+        return where() + " has a homogeneous coordinate 0";
     }
     for(std::uint64_t i = 0; i < faces_; ++i)
     {
-      const std::string what = kind_ + " face " + std::to_string(i);
-      std::string why = next_line(line, what);
+      std::string why = next_line(line, "face", i);
       if(!why.empty())
         return why;
-      const std::string where = kind_ + " face line " + std::to_string(line_of(line.begin));
+      auto where = [&] { return kind_ + " face line " + std::to_string(line_of(line.begin)); };
       const std::size_t n = line.values.size();
       if(n == 0)
-        return where + " is empty";
+        return where() + " is empty";
       if(!line.integral[0] || line.values[0] < 3)
-        return where + " announces " + shown_number(line.values[0]) + " vertices; a face needs a whole number of "
+        return where() + " announces " + shown_number(line.values[0]) + " vertices; a face needs a whole number of "
                        "at least 3";
       if(line.values[0] > double(n - 1))
-        return where + " announces " + shown_number(line.values[0]) + " vertices but has " +
+        return where() + " announces " + shown_number(line.values[0]) + " vertices but has " +
                std::to_string(n - 1) + " indices";
       const std::size_t size = std::size_t(line.values[0]);
       for(std::size_t k = 1; k <= size; ++k)
       {
         if(line.values[k] < 0)
-          return where + " has the negative vertex index " + shown_number(line.values[k]);
+          return where() + " has the negative vertex index " + shown_number(line.values[k]);
         if(!line.integral[k] || line.values[k] >= double(vertices_))
-          return where + " has vertex index " + shown_number(line.values[k]) + ", not a whole number in [0, " +
+          return where() + " has vertex index " + shown_number(line.values[k]) + ", not a whole number in [0, " +
                  std::to_string(vertices_) + ")";
       }
       if(colors_)
       {
         const std::size_t c = n - 1 - size;
         if(c == 2 || c > 4)
-          return where + " has " + std::to_string(c) + " values after its indices, expected " + colour_counts() +
+          return where() + " has " + std::to_string(c) + " values after its indices, expected " + colour_counts() +
                  " for the colour";
         if(face_colors != std::size_t(-1) && c != face_colors)
-          return where + " has " + std::to_string(c) + " colour values, the face lines before it " +
+          return where() + " has " + std::to_string(c) + " colour values, the face lines before it " +
                  std::to_string(face_colors);
         face_colors = c;
         if(c > 0 && !fit_color(line.values, 1 + size, c))
-          return where + " has a colour value outside [0, 255] (or [0, 1] as fractions)";
+          return where() + " has a colour value outside [0, 255] (or [0, 1] as fractions)";
       }
     }
     return "";
