@@ -288,7 +288,7 @@ bseed() # name, header keyword, printf format of the counts and data
 zero='\0\0\0\0'; one='\77\200\0\0'; two='\100\0\0\0'; three='\0\0\0\3'; four='\0\0\0\4'
 faces="$three$zero\0\0\0\2\0\0\0\1$three$zero\0\0\0\1$three$three$zero$three\0\0\0\2$three\0\0\0\1\0\0\0\2$three"
 bseed binary OFF "$four$four$zero$zero$zero$zero$one$zero$zero$zero$one$zero$zero$zero$one$faces"
-bseed binary_noff NOFF "$four$four$zero$zero$zero$zero$zero$one$one$zero$zero$zero$zero$one$zero$one$zero$zero$zero$one$zero$zero$one$zero$zero$one$faces"
+bseed binary_noff NOFF "$four$four$zero$zero$zero$zero$zero$zero$one$one$zero$zero$zero$zero$one$zero$one$zero$zero$zero$one$zero$zero$one$one$one$one$faces"
 bseed binary_4off 4OFF "$four$four$zero$zero$zero$zero$two$two$zero$zero$two$zero$two$zero$two$zero$zero$two$two$faces"
 bseed binary_ndim nOFF "$three$four$four$zero$zero$zero$zero$one$zero$zero$zero$one$zero$zero$zero$one$faces"
 
