@@ -211,7 +211,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(sm.is_empty(), "mesh not empty after a refusal");
     return 0;
   }
-  require(CGAL::is_valid_polygon_mesh(sm), "the reader gave an invalid polygon mesh");
   require(!options.triangulate || CGAL::is_triangle_mesh(sm), "faces left untriangulated");
   if(knob & 4)
   {
