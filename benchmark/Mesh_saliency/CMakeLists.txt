@@ -56,6 +56,31 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
     PASS_REGULAR_EXPRESSION "\n1,Human,none,ok,8,2,0,1,[^\n]*\n1,Human,saliency,ok,8,2,0,[1-8],[^\n]*\n2,Human,none,error,0,0,[^\n]*model not loaded: [^\n]*cannot read the mesh[^\n]*\n2,Human,saliency,error[^\n]*\n3,Human,none,error,[^\n]*not a triangle mesh[^\n]*\n3,Human,saliency,error[^\n]*\n4,Human,none,ok,8,1,[^\n]*\n4,Human,saliency,ok,8,1,[^\n]*\n5,Human,none,error,[^\n]*no such file[^\n]*\n5,Human,saliency,error[^\n]*\n$")
 endif()
 
+# `run` with a time limit: model 1 is small, model 2 a generated sphere with limbs of 327,680
+# faces, far too large for one second. Each model and method runs in a child process of its
+# own; the child of model 2 is stopped, its rows say timeout and the limit, it is counted with
+# the problems, the run goes on and exits with 0.
+mesh_saliency_program(make_test_model make_test_model.cpp)
+if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
+  set(_psb_timeout "${CMAKE_CURRENT_BINARY_DIR}/psb_timeout")
+  file(REMOVE_RECURSE "${_psb_timeout}")
+  file(WRITE "${_psb_timeout}/data/off/1.off" "${_octahedron}")
+  file(WRITE "${_psb_timeout}/data/seg/1/1_0.seg" "0\n0\n0\n0\n1\n1\n1\n1\n")
+  file(WRITE "${_psb_timeout}/data/nseg_by_model.txt" "2\n6\n")
+  add_test(NAME psb_benchmark_timeout_data
+           COMMAND make_test_model 7 "${_psb_timeout}/data/off/2.off" "${_psb_timeout}/data/seg/2/2_0.seg")
+  set_tests_properties(psb_benchmark_timeout_data PROPERTIES FIXTURES_SETUP psb_timeout_data)
+  add_test(NAME psb_benchmark_run_timeout
+           COMMAND psb_benchmark run --data "${_psb_timeout}/data" --ids 1-2 --methods none,saliency --timeout 1
+                   --out "${_psb_timeout}/out")
+  set_tests_properties(psb_benchmark_run_timeout PROPERTIES FIXTURES_REQUIRED psb_timeout_data
+                       FIXTURES_SETUP psb_timeout_out
+                       PASS_REGULAR_EXPRESSION "Problems: [12] in 1 of 2 models\\.\n- model 2: [^\n]*timeout: time limit of 1 s exceeded")
+  add_test(NAME psb_benchmark_run_timeout_csv COMMAND ${CMAKE_COMMAND} -E cat "${_psb_timeout}/out/results.csv")
+  set_tests_properties(psb_benchmark_run_timeout_csv PROPERTIES FIXTURES_REQUIRED psb_timeout_out
+    PASS_REGULAR_EXPRESSION "\n1,Human,none,ok,8,1,0,1,[^\n]*\n1,Human,saliency,ok,8,1,0,[1-8],[^\n]*\n2,Human,none,(ok|timeout),[^\n]*\n2,Human,saliency,timeout,[^\n]*,time limit of 1 s exceeded, killed \\(--timeout\\)\n$")
+endif()
+
 # Speed of the vertex saliency (see benchmark/README.md); CI runs it once on small meshes.
 mesh_saliency_program(vertex_saliency_speed vertex_saliency_speed.cpp)
 add_test(NAME vertex_saliency_speed_smoke COMMAND vertex_saliency_speed --max-level 5)

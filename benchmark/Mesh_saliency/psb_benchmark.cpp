@@ -8,6 +8,7 @@
 // benchmark/README.md for the sub-commands and the measured tables.
 
 #include "psb_dataset.h"
+#include "psb_isolation.h"
 #include "psb_methods.h"
 #include "psb_report.h"
 #include "psb_timing.h"
@@ -45,14 +46,18 @@ const char* const usage_text =
   "  psb_benchmark segment MESH.off OUT.seg [--method saliency|sdf|none] [--segments K]\n"
   "                        [--set NAME=VALUE,...]\n"
   "  psb_benchmark run --data DIR [--ids 1-5,21,...] [--methods saliency,sdf,sdf-k,none]\n"
-  "                    [--jobs N] [--out DIR] [--set NAME=VALUE,...]\n"
+  "                    [--jobs N] [--out DIR] [--set NAME=VALUE,...] [--timeout SECONDS]\n"
+  "                    [--memory MB]\n"
   "  psb_benchmark human --data DIR [--ids ...] [--jobs N] [--out DIR]\n"
   "\n"
   "DIR is the benchmark's data/ folder: off/N.off, seg/N/N_k.seg or seg/Benchmark/N/N_k.seg,\n"
   "nseg_by_model.txt. A method name with -k (run only) gets the number of segments of\n"
   "nseg_by_model.txt. --set changes settings of the saliency method (names as the named\n"
   "parameters, e.g. saliency_threshold=0.4,number_of_rings=4; paper_variant=1 for the paper's\n"
-  "pipeline). Exit status: 0 done, 1 error, 2 bad command line.\n";
+  "pipeline). run computes each model and method in a child process of its own, stopped\n"
+  "after --timeout seconds (default 600, 0 = no limit), its address space limited to\n"
+  "--memory MB (default 0 = no limit); a child that crashes or is stopped is a row of\n"
+  "results.csv with status crashed or timeout. Exit status: 0 done, 1 error, 2 bad command line.\n";
 
 struct Usage_error : std::runtime_error
 {
@@ -274,6 +279,7 @@ std::vector<Run_method> parse_methods(const std::string& list)
 struct Method_result
 {
   bool ok = false;
+  std::string status; // when not ok: "crashed" or "timeout" if the child process was lost, else "error"
   std::string message; // why not ok
   std::size_t segments = 0, target = 0;
   psb::Scores scores; // mean over the human segmentations
@@ -285,6 +291,7 @@ struct Model_result
   int model = 0;
   std::size_t faces = 0, humans = 0;
   std::vector<std::string> problems; // files skipped, methods failed
+  std::size_t load_problems = 0;      // the first ones, found while loading the model
   std::vector<Method_result> methods;
   psb::Score_mean human; // `human` sub-command
   bool ok = false;
@@ -337,10 +344,12 @@ void run_model(const psb::Dataset& data, int model, const std::vector<Run_method
   catch(const std::exception& e)
   {
     r.problems.push_back(e.what());
+    r.load_problems = r.problems.size();
     for(Method_result& m : r.methods)
       m.message = std::string("model not loaded: ") + e.what();
     return;
   }
+  r.load_problems = r.problems.size();
   r.ok = true;
   for(std::size_t i = 0; i < methods.size(); ++i)
   {
@@ -371,6 +380,103 @@ void run_model(const psb::Dataset& data, int model, const std::vector<Run_method
       r.problems.push_back(methods[i].name + ": " + m.message);
     }
   }
+}
+
+// A Model_result of one method through the pipe of psb_isolation.h, exactly.
+std::string encode(const Model_result& r)
+{
+  psb::Record_writer w;
+  w.count(r.faces).count(r.humans).count(r.ok).count(r.load_problems).count(r.problems.size());
+  for(const std::string& p : r.problems)
+    w.text(p);
+  const Method_result& m = r.methods.at(0);
+  w.count(m.ok).text(m.message).count(m.segments).count(m.target).count(m.scores.cd.has_value());
+  w.number(m.scores.cd.value_or(0));
+  for(double v : m.scores.value)
+    w.number(v);
+  w.count(m.timings.phases().size());
+  for(const psb::Phase& p : m.timings.phases())
+    w.text(p.name).number(p.wall).number(p.cpu);
+  return w.str();
+}
+
+Model_result decode(const std::string& bytes)
+{
+  psb::Record_reader in(bytes);
+  Model_result r;
+  r.faces = in.count();
+  r.humans = in.count();
+  r.ok = in.count() != 0;
+  r.load_problems = in.count();
+  r.problems.resize(in.count());
+  for(std::string& p : r.problems)
+    p = in.text();
+  Method_result m;
+  m.ok = in.count() != 0;
+  m.message = in.text();
+  m.segments = in.count();
+  m.target = in.count();
+  const bool has_cd = in.count() != 0;
+  const double cd = in.number();
+  if(has_cd)
+    m.scores.cd = cd;
+  for(double& v : m.scores.value)
+    v = in.number();
+  for(std::size_t k = in.count(); k > 0; --k)
+  {
+    const std::string name = in.text();
+    const double wall = in.number();
+    m.timings.add(name, wall, in.number());
+  }
+  r.methods.push_back(m);
+  return r;
+}
+
+// run_model() with each method in a child process of its own: what a child that crashes or
+// times out computed is lost, and the method gets status crashed or timeout, the signal or
+// the limit as message. Loading is repeated in each child; its problems are taken once.
+void run_model_isolated(const psb::Dataset& data, int model, const std::vector<Run_method>& methods,
+                        const std::filesystem::path& out, double timeout, std::size_t memory_mb, Model_result& r)
+{
+  r.model = model;
+  r.methods.assign(methods.size(), Method_result());
+  std::vector<std::string> load_problems;
+  std::vector<std::vector<std::string>> method_problems(methods.size());
+  bool loaded = false;
+  for(std::size_t i = 0; i < methods.size(); ++i)
+  {
+    const psb::Child_outcome child = psb::run_in_child(timeout, memory_mb, [&] {
+      // The child is a process of its own: its process clock counts the method alone,
+      // with the threads it starts, whatever --jobs is.
+      psb::cpu_clock() = psb::Cpu_clock::process;
+      Model_result one;
+      run_model(data, model, {methods[i]}, out, one);
+      return encode(one);
+    });
+    if(child.status != psb::Child_outcome::finished)
+    {
+      Method_result& m = r.methods[i];
+      m.status = child.status == psb::Child_outcome::timeout ? "timeout" : "crashed";
+      m.message = child.message;
+      method_problems[i].push_back(methods[i].name + ": " + m.status + ": " + child.message);
+      continue;
+    }
+    const Model_result one = decode(child.output);
+    r.methods[i] = one.methods.at(0);
+    if(!loaded)
+    {
+      loaded = true;
+      r.faces = one.faces;
+      r.humans = one.humans;
+      r.ok = one.ok;
+      load_problems.assign(one.problems.begin(), one.problems.begin() + std::ptrdiff_t(one.load_problems));
+    }
+    method_problems[i].assign(one.problems.begin() + std::ptrdiff_t(one.load_problems), one.problems.end());
+  }
+  r.problems = load_problems;
+  r.load_problems = load_problems.size();
+  for(const std::vector<std::string>& p : method_problems)
+    r.problems.insert(r.problems.end(), p.begin(), p.end());
 }
 
 void human_model(const psb::Dataset& data, int model, Model_result& r)
@@ -502,7 +608,7 @@ void write_results_csv(const std::filesystem::path& path, const std::vector<Run_
         const Model_result& r = results[j];
         const Method_result m = i < r.methods.size() ? r.methods[i] : Method_result();
         o << r.model << "," << psb::category_of(r.model) << "," << methods[i].name << ","
-          << (m.ok ? "ok" : "error") << "," << r.faces << "," << r.humans << "," << m.target << ","
+          << (m.ok ? "ok" : m.status.empty() ? "error" : m.status) << "," << r.faces << "," << r.humans << "," << m.target << ","
           << m.segments << "," << (m.ok ? psb::csv_number(m.scores.cd) : "");
         for(int k = 0; k < psb::NUMBER_OF_METRICS; ++k)
           o << "," << (m.ok ? psb::csv_number(m.scores.value[k]) : "");
@@ -534,15 +640,17 @@ int run(const Arguments& args, const std::string& command)
   const std::filesystem::path out = args.get("--out", "psb_results");
   if(args.has("--set"))
     psb::parse_saliency_overrides(args.get("--set", ""));
+  const double timeout = double(args.get_count("--timeout", 600, 0));
+  const std::size_t memory_mb = args.get_count("--memory", 0, 0);
   const std::vector<int> models = selected_models(data, args);
-  psb::cpu_clock() = jobs > 1 ? psb::Cpu_clock::thread : psb::Cpu_clock::process;
 
   const double wall0 = psb::wall_seconds();
   // results.csv is rewritten (atomically) after each model: a run that is killed keeps the
   // rows of the models done.
   std::vector<char> done(models.size(), 0);
   const std::vector<Model_result> results = for_each_model(
-    models, jobs, [&](int model, Model_result& r) { run_model(data, model, methods, out, r); },
+    models, jobs,
+    [&](int model, Model_result& r) { run_model_isolated(data, model, methods, out, timeout, memory_mb, r); },
     [&](std::size_t i, const std::vector<Model_result>& so_far) {
       done[i] = 1;
       try
@@ -744,7 +852,7 @@ int main(int argc, char** argv)
     if(command == "segment")
       return segment(Arguments(argc, argv, 2, {"--method", "--segments", "--set"}));
     if(command == "run")
-      return run(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--jobs", "--out", "--set"}),
+      return run(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--jobs", "--out", "--set", "--timeout", "--memory"}),
                  command_line(argc, argv));
     if(command == "human")
       return human(Arguments(argc, argv, 2, {"--data", "--ids", "--jobs", "--out"}), command_line(argc, argv));

@@ -38,7 +38,17 @@ std::vector<std::string> read_and_repair(PolygonMesh& g, const std::string& name
   using Point = typename boost::property_traits<
     typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
   std::vector<std::string> notes;
-  if(!direct(g))
+  bool read = false;
+  try
+  {
+    read = direct(g);
+  }
+  catch(const Error&)
+  {
+    CGAL::clear(g); // the documented state after a refusal
+    throw;
+  }
+  if(!read)
   {
     CGAL::clear(g);
     if(!repair)
@@ -75,7 +85,10 @@ std::vector<std::string> read_and_repair(PolygonMesh& g, const std::string& name
     for(auto f : faces(g))
       polygonal += CGAL::halfedges_around_face(halfedge(f, g), g).size() != 3;
     if(!PMP::triangulate_faces(g))
-      throw Error(name + ": its non-triangular faces cannot be triangulated");
+    {
+      CGAL::clear(g);
+      throw Error(name + ": its non-triangular faces cannot be triangulated (degenerate faces)");
+    }
     notes.push_back(std::to_string(polygonal) + " non-triangular faces triangulated");
   }
   return notes;
