@@ -119,7 +119,10 @@ Mesh read_mesh(const std::string& path)
   }
   catch(const MS::Mesh_read_error& e)
   {
-    throw std::runtime_error(path + ": cannot read the mesh: " + e.what());
+    std::string why = e.what();
+    if(why.compare(0, path.size() + 2, path + ": ") == 0)
+      why.erase(0, path.size() + 2);
+    throw std::runtime_error(path + ": cannot read the mesh: " + why);
   }
   if(faces(m).empty())
     throw std::runtime_error(path + ": the mesh has no face");
