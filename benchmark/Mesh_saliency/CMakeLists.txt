@@ -67,6 +67,7 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   file(WRITE "${_psb_timeout}/data/off/1.off" "${_octahedron}")
   file(WRITE "${_psb_timeout}/data/seg/1/1_0.seg" "0\n0\n0\n0\n1\n1\n1\n1\n")
   file(WRITE "${_psb_timeout}/data/nseg_by_model.txt" "2\n6\n")
+  file(MAKE_DIRECTORY "${_psb_timeout}/data/seg/2")
   add_test(NAME psb_benchmark_timeout_data
            COMMAND make_test_model 7 "${_psb_timeout}/data/off/2.off" "${_psb_timeout}/data/seg/2/2_0.seg")
   set_tests_properties(psb_benchmark_timeout_data PROPERTIES FIXTURES_SETUP psb_timeout_data)
@@ -78,7 +79,7 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
                        PASS_REGULAR_EXPRESSION "Problems: [12] in 1 of 2 models\\.\n- model 2: [^\n]*timeout: time limit of 1 s exceeded")
   add_test(NAME psb_benchmark_run_timeout_csv COMMAND ${CMAKE_COMMAND} -E cat "${_psb_timeout}/out/results.csv")
   set_tests_properties(psb_benchmark_run_timeout_csv PROPERTIES FIXTURES_REQUIRED psb_timeout_out
-    PASS_REGULAR_EXPRESSION "\n1,Human,none,ok,8,1,0,1,[^\n]*\n1,Human,saliency,ok,8,1,0,[1-8],[^\n]*\n2,Human,none,(ok|timeout),[^\n]*\n2,Human,saliency,timeout,[^\n]*,time limit of 1 s exceeded, killed \\(--timeout\\)\n$")
+    PASS_REGULAR_EXPRESSION "\n1,Human,none,ok,8,1,0,1,[^\n]*\n1,Human,saliency,ok,8,1,0,[1-8],[^\n]*\n2,Human,none,(ok|timeout),[^\n]*\n2,Human,saliency,timeout,[^\n]*,\"time limit of 1 s exceeded, killed \\(--timeout\\)\"\n$")
 endif()
 
 # Speed of the vertex saliency (see benchmark/README.md); CI runs it once on small meshes.
