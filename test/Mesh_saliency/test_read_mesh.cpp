@@ -248,12 +248,14 @@ BOOST_AUTO_TEST_CASE(repair_and_triangulate)
   BOOST_CHECK_EQUAL(t[0], "6 non-triangular faces triangulated");
   BOOST_CHECK_EQUAL(num_faces(triangles), 12u);
 
-  // Found by the fuzzer: quads with coincident corners cannot be triangulated; the refusal
-  // leaves the mesh empty, as documented.
+  // Found by the fuzzer: quads with coincident corners (a soup, repaired) cannot be triangulated;
+  // the refusal leaves the mesh empty, as documented.
   const std::string flat = "OFF\n8 6 0\n0 0 0\n1 0 1\n0 1 0\n0 1 0\n0 0 1\n1 0 0\n1 1 1\n0 1 0\n"
                            "4 0 3 2 1\n4 4 3 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 1 0 4 7\n";
   Mesh degenerate;
-  BOOST_CHECK_EXCEPTION(ms::read_OFF_checked(flat, "flat.off", degenerate, triangulate), ms::Mesh_read_error,
+  ms::Mesh_read_options both;
+  both.repair = both.triangulate = true;
+  BOOST_CHECK_EXCEPTION(ms::read_OFF_checked(flat, "flat.off", degenerate, both), ms::Mesh_read_error,
                         [](const ms::Mesh_read_error& e) {
                           return std::string(e.what()).find("flat.off: its non-triangular faces cannot be "
                                                             "triangulated") == 0;
