@@ -475,6 +475,14 @@ void run_model_isolated(const psb::Dataset& data, int model, const std::vector<R
       load_problems.assign(one.problems.begin(), one.problems.begin() + std::ptrdiff_t(one.load_problems));
     }
     method_problems[i].assign(one.problems.begin() + std::ptrdiff_t(one.load_problems), one.problems.end());
+    Method_result& m = r.methods[i];
+    if(memory_mb > 0 && !m.ok && m.message.find("bad_alloc") != std::string::npos)
+    {
+      // The limit was reached: as much a lost child as a signal, whoever caught the exception.
+      m.status = "crashed";
+      m.message = "out of memory under --memory " + std::to_string(memory_mb) + " MB (" + m.message + ")";
+      method_problems[i] = {methods[i].name + ": crashed: " + m.message};
+    }
   }
   r.problems = load_problems;
   r.load_problems = load_problems.size();
