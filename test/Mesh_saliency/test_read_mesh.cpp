@@ -281,5 +281,8 @@ BOOST_AUTO_TEST_CASE(files)
   const std::string missing = (dir / "missing.off").string();
   BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(missing, n), ms::Mesh_read_error,
                         [&](const ms::Mesh_read_error& e) { return std::string(e.what()) == missing + ": cannot open the file"; });
+  const std::string missing_ply = (dir / "missing.ply").string();
+  BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(missing_ply, n), ms::Mesh_read_error,
+                        [&](const ms::Mesh_read_error& e) { return std::string(e.what()) == missing_ply + ": cannot open the file"; });
   std::filesystem::remove_all(dir);
 }

@@ -129,16 +129,17 @@ std::vector<std::string> read_polygon_mesh_checked(const std::string& fname, Pol
   std::string extension = fname.substr(std::min(fname.size(), fname.find_last_of('.')));
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
+  std::ifstream in(fname, std::ios::binary);
+  if(!in)
+    throw Mesh_read_error(fname + ": cannot open the file");
   if(extension == ".off")
   {
-    std::ifstream in(fname, std::ios::binary);
-    if(!in)
-      throw Mesh_read_error(fname + ": cannot open the file");
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if(in.bad())
       throw Mesh_read_error(fname + ": cannot read the file");
     return read_OFF_checked(bytes, fname, g, options);
   }
+  in.close();
   // CGAL's other readers report malformed input by exceptions too (std::length_error, ...).
   auto guarded = [&](auto read) {
     try
