@@ -134,8 +134,9 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   are more than the budget, each into the neighbour with
   which it shares the longest boundary.
 
-  The defaults were chosen by measurement on the Princeton benchmark's development split (95 models),
-  see `benchmark/README.md`; they are not tuned to any model or category.
+  The defaults were chosen by measurement on the Princeton benchmark's development split (first on
+  95 models, then re-checked out of fold on 190: each rule and value chosen on four folds and judged
+  on the fifth), see `benchmark/README.md`; they are not tuned to any model or category.
 
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
