@@ -1,58 +1,14 @@
 cmake_minimum_required(VERSION 3.16)
 project(Mesh_saliency VERSION 0.1.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-
 option(MESH_SALIENCY_BUILD_EXAMPLES  "Build the examples"                 ON)
 option(MESH_SALIENCY_BUILD_TESTS     "Build the tests (Boost.Test)"       ON)
 option(MESH_SALIENCY_BUILD_BENCHMARK "Build the benchmark programs"       ON)
 option(MESH_SALIENCY_BUILD_DOC       "Add the 'doc' target (Doxygen)"     ON)
-option(MESH_SALIENCY_WERROR          "Treat warnings in this project's code as errors" OFF)
-option(MESH_SALIENCY_SANITIZE        "Build with AddressSanitizer and UBSan" OFF)
 
-find_package(CGAL 5.5 REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS graph)
-find_package(Eigen3 3.3 REQUIRED)
-include(CGAL_Eigen3_support)
-if(NOT TARGET CGAL::Eigen3_support)
-  message(FATAL_ERROR "Eigen3 is required (Debian: libeigen3-dev)")
-endif()
-find_package(TBB QUIET)
-include(CGAL_TBB_support)
-
-# The package itself: header-only.
-add_library(Mesh_saliency INTERFACE)
-add_library(CGAL::Mesh_saliency ALIAS Mesh_saliency)
-target_include_directories(Mesh_saliency INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(Mesh_saliency INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::graph)
-if(TARGET CGAL::TBB_support)
-  target_link_libraries(Mesh_saliency INTERFACE CGAL::TBB_support)
-endif()
-
-# Warnings for the project's own code only: CGAL, Boost and Eigen come from
-# /usr/include, which the compiler treats as system headers.
-add_library(mesh_saliency_warnings INTERFACE)
-target_compile_options(mesh_saliency_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
-if(MESH_SALIENCY_WERROR)
-  target_compile_options(mesh_saliency_warnings INTERFACE -Werror)
-endif()
-if(MESH_SALIENCY_SANITIZE)
-  target_compile_options(mesh_saliency_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(mesh_saliency_warnings INTERFACE -fsanitize=address,undefined)
-endif()
-
-# mesh_saliency_program(<name> <source>): an executable of this project.
-function(mesh_saliency_program name source)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
-endfunction()
+# The package, its dependencies, the warnings and mesh_saliency_program(): shared with the
+# examples' and tests' own CMakeLists.txt when they are configured on their own (CGAL's layout).
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/Mesh_saliency_common.cmake")
 
 if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   enable_testing()
@@ -70,4 +26,33 @@ if(MESH_SALIENCY_BUILD_DOC)
   add_subdirectory(doc/Mesh_saliency)
 endif()
 
-install(DIRECTORY include/CGAL DESTINATION include)
+# Installation: the headers, and a CMake package configuration so that a project finds the
+# package with find_package(Mesh_saliency) and links CGAL::Mesh_saliency.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(MESH_SALIENCY_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/Mesh_saliency" CACHE STRING
+    "Where to install Mesh_saliencyConfig.cmake, relative to the installation prefix")
+install(DIRECTORY include/CGAL DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(TARGETS Mesh_saliency EXPORT Mesh_saliencyTargets)
+install(EXPORT Mesh_saliencyTargets NAMESPACE CGAL:: DESTINATION "${MESH_SALIENCY_INSTALL_CMAKEDIR}")
+configure_package_config_file(cmake/Mesh_saliencyConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/Mesh_saliencyConfig.cmake"
+  INSTALL_DESTINATION "${MESH_SALIENCY_INSTALL_CMAKEDIR}")
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/Mesh_saliencyConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/Mesh_saliencyConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/Mesh_saliencyConfigVersion.cmake"
+        DESTINATION "${MESH_SALIENCY_INSTALL_CMAKEDIR}")
+
+# The installed package, used by an outside project (test/install): installs into a folder of
+# the build tree, then configures, builds and runs test/install/use_mesh_saliency.cpp there.
+if(MESH_SALIENCY_BUILD_TESTS)
+  add_test(NAME install_find_package
+           COMMAND ${CMAKE_COMMAND} "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+                   "-DPREFIX=${CMAKE_BINARY_DIR}/install_test" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}/test/install"
+                   "-DCGAL_DIR=${CGAL_DIR}" "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
+                   -P "${PROJECT_SOURCE_DIR}/test/install/run_install_test.cmake")
+  set_tests_properties(install_find_package PROPERTIES
+                       PASS_REGULAR_EXPRESSION "Mesh_saliency: TBB (found|not found).*Polyhedron_3: [0-9]+ vertices, [0-9]+ segments"
+                       FAIL_REGULAR_EXPRESSION "FAILED: |failed \\(|CMake Error")
+endif()

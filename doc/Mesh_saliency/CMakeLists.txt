@@ -18,6 +18,21 @@ set(MESH_SALIENCY_DOC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(MESH_SALIENCY_DOC_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}")
 set(MESH_SALIENCY_TOP_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
 set(MESH_SALIENCY_DOC_VERSION "${PROJECT_VERSION}")
+
+# Formulas: MathJax 2. Offline from a local copy when there is one (Debian: libjs-mathjax), linked
+# into the html folder as html/mathjax so that the pages work opened from disk; else from the web.
+set(MESH_SALIENCY_MATHJAX_DIR "/usr/share/javascript/mathjax" CACHE PATH
+    "Folder of a local MathJax 2 (with MathJax.js) for the manual's formulas; empty or missing: the web")
+set(_mathjax_link "")
+if(MESH_SALIENCY_MATHJAX_DIR AND EXISTS "${MESH_SALIENCY_MATHJAX_DIR}/MathJax.js")
+  set(MESH_SALIENCY_MATHJAX_RELPATH "mathjax")
+  set(_mathjax_link COMMAND ${CMAKE_COMMAND} -E create_symlink "${MESH_SALIENCY_MATHJAX_DIR}"
+                            "${CMAKE_CURRENT_BINARY_DIR}/html/mathjax")
+  message(STATUS "Mesh_saliency manual: formulas by the local MathJax in ${MESH_SALIENCY_MATHJAX_DIR}")
+else()
+  set(MESH_SALIENCY_MATHJAX_RELPATH "https://cdn.jsdelivr.net/npm/mathjax@2")
+  message(STATUS "Mesh_saliency manual: formulas by MathJax from the web (for offline formulas: apt-get install libjs-mathjax)")
+endif()
 configure_file(Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
 
 find_program(MESH_SALIENCY_BIBTEX bibtex)
@@ -40,6 +55,7 @@ add_custom_target(doc
   # bibtex (through Doxygen's bib2xhtml.pl) must find the .bib and .bst files that Doxygen
   # copies next to it; without TeX Live's texmf.cnf (texlive-base) it would not look there.
   COMMAND ${CMAKE_COMMAND} -E env BIBINPUTS=.: BSTINPUTS=.: ${DOXYGEN_EXECUTABLE} "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
+  ${_mathjax_link}
   COMMAND ${CMAKE_COMMAND} -E echo "Documentation: ${CMAKE_CURRENT_BINARY_DIR}/html/index.html"
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
   SOURCES ${_doc_inputs}

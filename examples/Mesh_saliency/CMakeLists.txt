@@ -1,3 +1,12 @@
+# Configured by the top-level CMakeLists.txt, or on its own as in CGAL's tree
+# (cmake -S Mesh_saliency/examples/Mesh_saliency, .ci/upstream_tree.sh).
+if(NOT COMMAND mesh_saliency_program)
+  cmake_minimum_required(VERSION 3.16)
+  project(Mesh_saliency_Examples CXX)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/Mesh_saliency_common.cmake")
+  enable_testing()
+endif()
+
 # mesh_saliency_example(<name> [args...]): examples/<name>.cpp, also run by CTest.
 function(mesh_saliency_example name)
   mesh_saliency_program(${name} ${name}.cpp)

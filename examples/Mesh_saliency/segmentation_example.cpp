@@ -1,6 +1,8 @@
 // Segments a mesh into parts with the saliency-optimised segmentation and writes a PLY with
-// one colour per segment, and the segment ids as a .seg file (one id per face, in face order).
-//   segmentation_example [mesh.off|.ply|.obj [out.ply [out.seg]]]
+// one colour per segment, the segment ids as a .seg file (one id per face, in face order), and
+// the vertex saliency the segmentation was made from as a PLY with vertex colours
+// (CGAL::Mesh_saliency::saliency_to_color: red = most salient, blue = least).
+//   segmentation_example [mesh.off|.ply|.obj|.stl [out.ply [out.seg [saliency.ply]]]]
 // Without arguments it uses a generated body with a head, arms and legs.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -9,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Real_timer.h>
 
+#include <CGAL/mesh_saliency.h>
 #include <CGAL/saliency_segmentation.h>
 #include <CGAL/Mesh_saliency/color.h>
 #include <CGAL/Mesh_saliency/seg_io.h>
@@ -22,6 +25,7 @@
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using face_descriptor = boost::graph_traits<Mesh>::face_descriptor;
+using vertex_descriptor = boost::graph_traits<Mesh>::vertex_descriptor;
 namespace ms = CGAL::Mesh_saliency;
 
 int main(int argc, char* argv[])
@@ -44,11 +48,16 @@ int main(int argc, char* argv[])
     ms::copy_to_mesh(ms::make_default_shape(), mesh);
   const std::string ply = argc > 2 ? argv[2] : "segmentation.ply";
   const std::string seg = argc > 3 ? argv[3] : "segmentation.seg";
+  const std::string saliency_ply = argc > 4 ? argv[4] : "segmentation_saliency.ply";
 
+  // In two steps, as CGAL's SDF segmentation: the vertex saliency, then the segmentation from
+  // it (segmentation_via_saliency_values() does both in one call, with the same result).
+  auto saliency = mesh.add_property_map<vertex_descriptor, double>("v:saliency", 0.0).first;
   auto segment_ids = mesh.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
   CGAL::Real_timer timer;
   timer.start();
-  const std::size_t count = ms::segmentation_via_saliency_values(mesh, segment_ids);
+  ms::vertex_saliency_values(mesh, saliency);
+  const std::size_t count = ms::segmentation_from_saliency_values(mesh, saliency, segment_ids);
   timer.stop();
 
   std::vector<double> area(count, 0.0);
@@ -61,15 +70,27 @@ int main(int argc, char* argv[])
     colors[f] = ms::segment_color(segment_ids[f]);
     ids.push_back(segment_ids[f]); // in face order, the order of the .seg file
   }
-  mesh.remove_property_map(segment_ids); // the PLY gets positions, faces and colours only
-  std::ofstream out(ply, std::ios::binary);
-  CGAL::IO::set_binary_mode(out);
-  if(!CGAL::IO::write_PLY(out, mesh))
-  {
-    std::cerr << "Error: cannot write " << ply << "\n";
+  mesh.remove_property_map(segment_ids); // the PLYs get positions, faces, colours, saliency
+
+  auto write_ply = [&mesh](const std::string& file) {
+    std::ofstream out(file, std::ios::binary);
+    CGAL::IO::set_binary_mode(out);
+    if(CGAL::IO::write_PLY(out, mesh))
+      return true;
+    std::cerr << "Error: cannot write " << file << "\n";
+    return false;
+  };
+  if(!write_ply(ply))
     return EXIT_FAILURE;
-  }
   ms::write_seg(seg, ids);
+
+  // The saliency: one colour per vertex instead of one per segment.
+  mesh.remove_property_map(colors);
+  auto vertex_colors = mesh.add_property_map<vertex_descriptor, CGAL::IO::Color>("v:color").first;
+  for(vertex_descriptor v : vertices(mesh))
+    put(vertex_colors, v, ms::saliency_to_color(get(saliency, v)));
+  if(!write_ply(saliency_ply))
+    return EXIT_FAILURE;
 
   const double total = CGAL::Polygon_mesh_processing::area(mesh);
   std::cout << "faces:    " << num_faces(mesh) << "\n"
@@ -77,6 +98,7 @@ int main(int argc, char* argv[])
   for(std::size_t s = 0; s < count; ++s)
     std::cout << "  segment " << s << ": " << faces_in[s] << " faces, " << 100.0 * area[s] / total << "% of the area\n";
   std::cout << "time:     " << timer.time() << " s (saliency and segmentation)\n"
-            << "written:  " << ply << ", " << seg << "\n";
+            << "written:  " << ply << " (one colour per segment), " << seg << ", "
+            << saliency_ply << " (saliency: red = most salient, blue = least)\n";
   return EXIT_SUCCESS;
 }

@@ -1,3 +1,12 @@
+# Configured by the top-level CMakeLists.txt, or on its own as in CGAL's tree
+# (cmake -S Mesh_saliency/test/Mesh_saliency, .ci/upstream_tree.sh).
+if(NOT COMMAND mesh_saliency_program)
+  cmake_minimum_required(VERSION 3.16)
+  project(Mesh_saliency_Tests CXX)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/Mesh_saliency_common.cmake")
+  enable_testing()
+endif()
+
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
 # Folder of the Princeton benchmark's development split, used by the tests that
@@ -21,3 +30,11 @@ mesh_saliency_test(test_evaluation)
 mesh_saliency_test(test_seg_io)
 mesh_saliency_test(test_segmentation)
 mesh_saliency_test(test_robustness)
+
+# The '.'-chained named parameters, in CGAL's own tree only, where parameters.h uses the tags
+# registered in CGAL/STL_Extension/internal/parameters_interface.h (.ci/upstream_tree.sh).
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/../../include/CGAL/Mesh_saliency/parameters.h" _registered
+     REGEX "^#define CGAL_MESH_SALIENCY_REGISTERED_NAMED_PARAMETERS 1$")
+if(_registered)
+  mesh_saliency_test(test_named_parameters_chained)
+endif()

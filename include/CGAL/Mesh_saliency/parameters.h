@@ -30,25 +30,40 @@ enum class Segmentation_variant
 };
 
 /// \cond SKIP_IN_MANUAL
+// 1 in CGAL's own tree, where the package's named parameters are registered in
+// CGAL/STL_Extension/internal/parameters_interface.h like CGAL's own (.ci/upstream_tree.sh
+// registers them and sets this to 1): the tags are then CGAL's, and the parameters chain with
+// '.', `CGAL::parameters::number_of_rings(4).protrusion_weight(0.6)`. 0 outside CGAL's tree:
+// the package declares its own tags.
+#ifndef CGAL_MESH_SALIENCY_REGISTERED_NAMED_PARAMETERS
+#define CGAL_MESH_SALIENCY_REGISTERED_NAMED_PARAMETERS 0
+#endif
+
 namespace internal_np {
-enum number_of_rings_t { number_of_rings };
-enum protrusion_weight_t { protrusion_weight };
-enum boundary_weight_t { boundary_weight };
-enum part_size_weight_t { part_size_weight };
-enum convex_protrusion_only_t { convex_protrusion_only };
-enum vertex_protrusion_map_t { vertex_protrusion_map };
-enum vertex_boundary_strength_map_t { vertex_boundary_strength_map };
-enum vertex_relative_size_map_t { vertex_relative_size_map };
-enum saliency_threshold_t { saliency_threshold };
-enum minimum_part_size_t { minimum_part_size };
-enum maximum_number_of_segments_t { maximum_number_of_segments };
-enum number_of_segments_t { number_of_segments };
-enum effective_area_weight_t { effective_area_weight };
-enum fuzzy_region_depth_t { fuzzy_region_depth };
-enum maximum_iteration_depth_t { maximum_iteration_depth };
-enum segmentation_variant_t { segmentation_variant };
-enum concavity_threshold_t { concavity_threshold };
-enum crease_fraction_t { crease_fraction };
+#if CGAL_MESH_SALIENCY_REGISTERED_NAMED_PARAMETERS
+#define CGAL_MESH_SALIENCY_TAG(NAME) using CGAL::internal_np::NAME##_t; using CGAL::internal_np::NAME;
+#else
+#define CGAL_MESH_SALIENCY_TAG(NAME) enum NAME##_t { NAME };
+#endif
+CGAL_MESH_SALIENCY_TAG(number_of_rings)
+CGAL_MESH_SALIENCY_TAG(protrusion_weight)
+CGAL_MESH_SALIENCY_TAG(boundary_weight)
+CGAL_MESH_SALIENCY_TAG(part_size_weight)
+CGAL_MESH_SALIENCY_TAG(convex_protrusion_only)
+CGAL_MESH_SALIENCY_TAG(vertex_protrusion_map)
+CGAL_MESH_SALIENCY_TAG(vertex_boundary_strength_map)
+CGAL_MESH_SALIENCY_TAG(vertex_relative_size_map)
+CGAL_MESH_SALIENCY_TAG(saliency_threshold)
+CGAL_MESH_SALIENCY_TAG(minimum_part_size)
+CGAL_MESH_SALIENCY_TAG(maximum_number_of_segments)
+CGAL_MESH_SALIENCY_TAG(number_of_segments)
+CGAL_MESH_SALIENCY_TAG(effective_area_weight)
+CGAL_MESH_SALIENCY_TAG(fuzzy_region_depth)
+CGAL_MESH_SALIENCY_TAG(maximum_iteration_depth)
+CGAL_MESH_SALIENCY_TAG(segmentation_variant)
+CGAL_MESH_SALIENCY_TAG(concavity_threshold)
+CGAL_MESH_SALIENCY_TAG(crease_fraction)
+#undef CGAL_MESH_SALIENCY_TAG
 } // namespace internal_np
 /// \endcond
 
@@ -57,14 +72,18 @@ enum crease_fraction_t { crease_fraction };
 
   Named parameters of this package. CGAL's own named parameters
   (`CGAL::parameters::vertex_point_map()`, `geom_traits()`, ...) are accepted
-  as well. CGAL's `.`-chaining syntax only knows CGAL's tags, so each function
-  here takes the parameters to extend as an optional second argument:
+  as well. Outside CGAL's tree, CGAL's `.`-chaining syntax only knows CGAL's tags, so each
+  function here takes the parameters to extend as an optional second argument:
 
   \code
   namespace msp = CGAL::Mesh_saliency::parameters;
   auto np = msp::number_of_rings(4, msp::protrusion_weight(0.6))
               .vertex_point_map(get(CGAL::vertex_point, mesh));
   \endcode
+
+  In CGAL's tree, where the package's tags are registered with CGAL's own, the same functions
+  work, and the parameters also chain with `.`:
+  `CGAL::parameters::number_of_rings(4).protrusion_weight(0.6)`.
 */
 namespace parameters {
 

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Copyright (c) 2026 The Mesh_saliency authors.
+# This file is part of the Mesh_saliency package for CGAL.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Author(s): The Mesh_saliency authors
+#
+# CI: the repository's form of the package against CGAL's current release (6.1.1; Debian 12 has
+# 5.5.1): unpacks the release into build-deps/, then builds the examples and the test programs
+# against it with warnings as errors and runs them with CTest (the benchmark programs and the
+# manual only in the README's build against 5.5.1).
+# The CGAL tarball: $MESH_SALIENCY_CGAL_TARBALL, else ../shared/cgal/CGAL-6.1.1.tar.gz.
+#   .ci/cgal6.sh [BUILD_FOLDER]   (default build-cgal6)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-cgal6}
+tarball=${MESH_SALIENCY_CGAL_TARBALL:-../shared/cgal/CGAL-6.1.1.tar.gz}
+if [ ! -f "$tarball" ]; then
+  echo "error: no CGAL release tarball at $tarball (set MESH_SALIENCY_CGAL_TARBALL to one)" >&2
+  exit 1
+fi
+start=$(date +%s)
+mkdir -p build-deps
+name=$(tar -tzf "$tarball" | head -1 | cut -d/ -f1)
+rm -rf "build-deps/$name"
+tar -xzf "$tarball" -C build-deps
+config=$PWD/build-deps/$name/lib/cmake/CGAL
+if [ ! -f "$config/CGALConfig.cmake" ]; then
+  echo "error: $tarball does not hold a CGAL release (no $name/lib/cmake/CGAL/CGALConfig.cmake)" >&2
+  exit 1
+fi
+options="-DCMAKE_BUILD_TYPE=Release -DMESH_SALIENCY_WERROR=ON -DMESH_SALIENCY_BUILD_BENCHMARK=OFF -DMESH_SALIENCY_BUILD_DOC=OFF"
+echo "+ cmake -S . -B $build -DCGAL_DIR=$config $options"
+log=$(cmake -S . -B "$build" -DCGAL_DIR="$config" $options 2>&1) || { echo "$log"; exit 1; }
+echo "$log" | grep -E "CGAL|Mesh_saliency" || true
+grep -q "^CGAL_DIR:PATH=$config\$" "$build/CMakeCache.txt" || { echo "error: $build does not use $config" >&2; exit 1; }
+echo "+ cmake --build $build -j2"
+cmake --build "$build" -j2
+echo "+ ctest --test-dir $build --output-on-failure"
+ctest --test-dir "$build" --output-on-failure
+echo "CGAL $name: $(( $(date +%s) - start )) s"

@@ -1,0 +1,104 @@
+# Copyright (c) 2026 The Mesh_saliency authors.
+# This file is part of the Mesh_saliency package for CGAL.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# What every build of the package's programs needs: the dependencies, the header-only target
+# CGAL::Mesh_saliency, the warning flags and mesh_saliency_program(). Included by the top-level
+# CMakeLists.txt, and by examples/Mesh_saliency/ and test/Mesh_saliency/ when they are
+# configured on their own, as in CGAL's tree (Mesh_saliency/cmake/ there: .ci/upstream_tree.sh).
+include_guard(GLOBAL)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(MESH_SALIENCY_WERROR   "Treat warnings in this project's code as errors" OFF)
+option(MESH_SALIENCY_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# The dependencies: CGAL (its BGL, Surface_mesh, Polyhedron_3 and Polygon_mesh_processing
+# headers), Boost.Graph (the graph cut, BFS) and, optionally, TBB for the parallel code paths.
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+if(TARGET CGAL::TBB_support)
+  message(STATUS "Mesh_saliency: TBB found, CGAL::Parallel_if_available_tag runs in parallel")
+else()
+  message(STATUS "Mesh_saliency: TBB not found, everything runs sequentially (Debian: libtbb-dev)")
+endif()
+
+# The package itself: header-only. TBB is linked here for the build tree only; the installed
+# Mesh_saliencyConfig.cmake links it when the using project has it.
+add_library(Mesh_saliency INTERFACE)
+add_library(CGAL::Mesh_saliency ALIAS Mesh_saliency)
+get_filename_component(_mesh_saliency_include "${CMAKE_CURRENT_LIST_DIR}/../include" ABSOLUTE)
+target_include_directories(Mesh_saliency INTERFACE
+  $<BUILD_INTERFACE:${_mesh_saliency_include}>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Mesh_saliency INTERFACE cxx_std_17)
+target_link_libraries(Mesh_saliency INTERFACE CGAL::CGAL Boost::graph)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(Mesh_saliency INTERFACE $<BUILD_INTERFACE:CGAL::TBB_support>)
+endif()
+
+# Warnings for the project's own code only: CGAL and Boost come from /usr/include (or are
+# marked SYSTEM by CGAL's targets), which the compiler treats as system headers.
+add_library(mesh_saliency_warnings INTERFACE)
+target_compile_options(mesh_saliency_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(MESH_SALIENCY_WERROR)
+  target_compile_options(mesh_saliency_warnings INTERFACE -Werror)
+endif()
+if(MESH_SALIENCY_SANITIZE)
+  target_compile_options(mesh_saliency_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(mesh_saliency_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# A precompiled header for all the programs: parsing CGAL's kernel, meshes and I/O and the
+# package's headers took about half of every program's compile time, again in each of them.
+# It is compiled once (target mesh_saliency_pch) and reused by every mesh_saliency_program();
+# GCC checks it matches each program's flags (-Winvalid-pch, an error with
+# MESH_SALIENCY_WERROR). Off: each program parses the headers it includes, and nothing else
+# (the upstream tree's build checks that the programs include what they use).
+# The order matters: CGAL's readers behave differently on a Polyhedron_3 whether its header
+# comes before Surface_mesh.h (whose I/O declares the generic BGL readers) or after;
+# test_robustness (non_manifold_off_files) pins the behaviour of test/Mesh_saliency/test_meshes.h's
+# order, Polyhedron_3 first.
+option(MESH_SALIENCY_PRECOMPILED_HEADERS "Compile the headers shared by the programs once" ON)
+if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
+  set(_pch_source "${CMAKE_BINARY_DIR}/mesh_saliency_pch.cpp")
+  if(NOT EXISTS "${_pch_source}")
+    file(WRITE "${_pch_source}" "// The owner of the programs' precompiled header (cmake/Mesh_saliency_common.cmake).\n")
+  endif()
+  add_library(mesh_saliency_pch OBJECT "${_pch_source}")
+  target_link_libraries(mesh_saliency_pch PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
+  target_compile_options(mesh_saliency_pch PRIVATE -Winvalid-pch)
+  target_precompile_headers(mesh_saliency_pch PRIVATE
+    <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+    <CGAL/Polyhedron_3.h>
+    <CGAL/Polyhedron_items_with_id_3.h>
+    <CGAL/Surface_mesh.h>
+    <CGAL/boost/graph/IO/polygon_mesh_io.h>
+    <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+    <CGAL/Polygon_mesh_processing/compute_normal.h>
+    <CGAL/Polygon_mesh_processing/measure.h>
+    <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+    <CGAL/mesh_saliency.h>
+    <CGAL/saliency_segmentation.h>
+    <CGAL/Mesh_saliency/Part_saliency.h>
+    <CGAL/Mesh_saliency/evaluation.h>
+    <CGAL/Mesh_saliency/seg_io.h>
+    <CGAL/Mesh_saliency/shapes.h>
+    <CGAL/Mesh_saliency/color.h>)
+endif()
+
+# mesh_saliency_program(<name> <source>...): an executable of this project.
+function(mesh_saliency_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
+  if(TARGET mesh_saliency_pch)
+    target_compile_options(${name} PRIVATE -Winvalid-pch)
+    target_precompile_headers(${name} REUSE_FROM mesh_saliency_pch)
+  endif()
+endfunction()
