@@ -59,8 +59,9 @@ endif()
 # package's headers took about half of every program's compile time, again in each of them.
 # It is compiled once (target mesh_saliency_pch) and reused by every mesh_saliency_program();
 # GCC checks it matches each program's flags (-Winvalid-pch, an error with
-# MESH_SALIENCY_WERROR). Off: each program parses the headers it includes, and nothing else
-# (the upstream tree's build checks that the programs include what they use).
+# MESH_SALIENCY_WERROR). Measured on test_segmentation.cpp: 50 s of CPU instead of 68; the
+# header itself takes about 50 s, once. Off: each program parses the headers it includes, and
+# nothing else (how to check that a program includes what it uses).
 # The order matters: CGAL's readers behave differently on a Polyhedron_3 whether its header
 # comes before Surface_mesh.h (whose I/O declares the generic BGL readers) or after;
 # test_robustness (non_manifold_off_files) pins the behaviour of test/Mesh_saliency/test_meshes.h's
