@@ -14,21 +14,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-cgal6}
-tarball=${MESH_SALIENCY_CGAL_TARBALL:-../shared/cgal/CGAL-6.1.1.tar.gz}
-if [ ! -f "$tarball" ]; then
-  echo "error: no CGAL release tarball at $tarball (set MESH_SALIENCY_CGAL_TARBALL to one)" >&2
-  exit 1
-fi
 start=$(date +%s)
-mkdir -p build-deps
-name=$(tar -tzf "$tarball" | head -1 | cut -d/ -f1)
-rm -rf "build-deps/$name"
-tar -xzf "$tarball" -C build-deps
-config=$PWD/build-deps/$name/lib/cmake/CGAL
-if [ ! -f "$config/CGALConfig.cmake" ]; then
-  echo "error: $tarball does not hold a CGAL release (no $name/lib/cmake/CGAL/CGALConfig.cmake)" >&2
-  exit 1
-fi
+. .ci/cgal_release.sh
+unpack_cgal_release build-deps
+name=$(basename "$cgal_root")
+config=$cgal_root/lib/cmake/CGAL
 options="-DCMAKE_BUILD_TYPE=Release -DMESH_SALIENCY_WERROR=ON -DMESH_SALIENCY_BUILD_BENCHMARK=OFF -DMESH_SALIENCY_BUILD_DOC=OFF"
 echo "+ cmake -S . -B $build -DCGAL_DIR=$config $options"
 log=$(cmake -S . -B "$build" -DCGAL_DIR="$config" $options 2>&1) || { echo "$log"; exit 1; }

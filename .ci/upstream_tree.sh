@@ -23,22 +23,12 @@ repo=$PWD
 build=1
 if [ "${1:-}" = "--no-build" ]; then build=0; shift; fi
 root=${1:-build-upstream}
-tarball=${MESH_SALIENCY_CGAL_TARBALL:-../shared/cgal/CGAL-6.1.1.tar.gz}
-if [ ! -f "$tarball" ]; then
-  echo "error: no CGAL release tarball at $tarball (set MESH_SALIENCY_CGAL_TARBALL to one)" >&2
-  exit 1
-fi
 start=$(date +%s)
 
 rm -rf "$root"
-mkdir -p "$root"
-tar -xzf "$tarball" -C "$root"
-cgal=$(find "$root" -mindepth 1 -maxdepth 1 -type d -name 'CGAL-*')
-if [ ! -f "$cgal/lib/cmake/CGAL/CGALConfig.cmake" ]; then
-  echo "error: $tarball does not hold a CGAL release (no CGAL-*/lib/cmake/CGAL/CGALConfig.cmake)" >&2
-  exit 1
-fi
-cgal=$(cd "$cgal" && pwd)
+. .ci/cgal_release.sh
+unpack_cgal_release "$root"
+cgal=$cgal_root
 pkg=$cgal/Mesh_saliency
 echo "+ laying the package into $pkg"
 mkdir -p "$pkg"/{include,examples,test,doc,benchmark,package_info}
