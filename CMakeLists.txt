@@ -45,8 +45,9 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/Mesh_saliencyConfig.cmake"
         DESTINATION "${MESH_SALIENCY_INSTALL_CMAKEDIR}")
 
 # The installed package, used by an outside project (test/install): installs into a folder of
-# the build tree, then configures, builds and runs test/install/use_mesh_saliency.cpp there.
-if(MESH_SALIENCY_BUILD_TESTS)
+# the build tree, then configures, builds and runs test/install/use_mesh_saliency.cpp there
+# (not in the sanitized build, which is for the package's own test programs).
+if(MESH_SALIENCY_BUILD_TESTS AND NOT MESH_SALIENCY_SANITIZE)
   add_test(NAME install_find_package
            COMMAND ${CMAKE_COMMAND} "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
                    "-DPREFIX=${CMAKE_BINARY_DIR}/install_test" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}/test/install"
