@@ -23,7 +23,7 @@ options="-DCMAKE_BUILD_TYPE=Release -DMESH_SALIENCY_WERROR=ON -DMESH_SALIENCY_BU
 echo "+ cmake -S . -B $build -DCGAL_DIR=$config $options"
 log=$(cmake -S . -B "$build" -DCGAL_DIR="$config" $options 2>&1) || { echo "$log"; exit 1; }
 echo "$log" | grep -E "CGAL|Mesh_saliency" || true
-grep -q "^CGAL_DIR:PATH=$config\$" "$build/CMakeCache.txt" || { echo "error: $build does not use $config" >&2; exit 1; }
+grep -q "^CGAL_DIR:[A-Z]*=$config\$" "$build/CMakeCache.txt" || { echo "error: $build does not use $config" >&2; exit 1; }
 echo "+ cmake --build $build -j2"
 cmake --build "$build" -j2
 echo "+ ctest --test-dir $build --output-on-failure"
