@@ -248,19 +248,25 @@ BOOST_AUTO_TEST_CASE(repair_and_triangulate)
   BOOST_CHECK_EQUAL(t[0], "6 non-triangular faces triangulated");
   BOOST_CHECK_EQUAL(num_faces(triangles), 12u);
 
-  // Found by the fuzzer: quads with coincident corners (a soup, repaired) cannot be triangulated;
-  // the refusal leaves the mesh empty, as documented.
+  // Found by the fuzzer: quads with coincident corners (a soup, repaired). CGAL 5.5 cannot
+  // triangulate them: the refusal names the problem and leaves the mesh empty, as documented.
+  // CGAL 6.1 triangulates them: then every face is a triangle.
   const std::string flat = "OFF\n8 6 0\n0 0 0\n1 0 1\n0 1 0\n0 1 0\n0 0 1\n1 0 0\n1 1 1\n0 1 0\n"
                            "4 0 3 2 1\n4 4 3 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 1 0 4 7\n";
   Mesh degenerate;
   ms::Mesh_read_options both;
   both.repair = both.triangulate = true;
-  BOOST_CHECK_EXCEPTION(ms::read_OFF_checked(flat, "flat.off", degenerate, both), ms::Mesh_read_error,
-                        [](const ms::Mesh_read_error& e) {
-                          return std::string(e.what()).find("flat.off: its non-triangular faces cannot be "
-                                                            "triangulated") == 0;
-                        });
-  BOOST_CHECK(degenerate.is_empty());
+  try
+  {
+    ms::read_OFF_checked(flat, "flat.off", degenerate, both);
+    BOOST_CHECK(!degenerate.is_empty());
+    BOOST_CHECK(CGAL::is_triangle_mesh(degenerate));
+  }
+  catch(const ms::Mesh_read_error& e)
+  {
+    BOOST_CHECK(std::string(e.what()).find("flat.off: its non-triangular faces cannot be triangulated") == 0);
+    BOOST_CHECK(degenerate.is_empty());
+  }
 }
 
 // Files: OFF by its extension in any case, checked; a missing file named.
