@@ -324,7 +324,8 @@ inline void split_to_count(const Mesh_arrays& mesh, const Dual_graph& graph, con
   while(alive < count && !heap.empty())
   {
     std::pop_heap(heap.begin(), heap.end());
-    const auto [area, s] = heap.back();
+    const double area = heap.back().first; // not a structured binding: lambdas capture s (C++17)
+    const std::size_t s = heap.back().second;
     heap.pop_back();
     if(area != segments.area(s) || segments.faces(s).size() < 2)
       continue; // stale
