@@ -277,18 +277,6 @@ public:
     return automatic > 0 ? automatic : number_alive();
   }
 
-  // Renumbers the surviving segments 0..n-1 in their order of creation; returns n.
-  std::size_t compact()
-  {
-    std::vector<Index> new_id(faces_.size(), no_index);
-    Index next = 0;
-    for(std::size_t s = 0; s < faces_.size(); ++s)
-      if(!faces_[s].empty()) new_id[s] = next++;
-    for(Index& id : segment_of_)
-      if(id != no_index) id = new_id[id];
-    return next;
-  }
-
 private:
   Index opposite_vertex(Index face, Index a, Index b) const
   {
