@@ -66,13 +66,20 @@ endif()
 # comes before Surface_mesh.h (whose I/O declares the generic BGL readers) or after;
 # test_robustness (non_manifold_off_files) pins the behaviour of test/Mesh_saliency/test_meshes.h's
 # order, Polyhedron_3 first.
-option(MESH_SALIENCY_PRECOMPILED_HEADERS "Compile the headers shared by the programs once" ON)
+# With it, the function templates most programs instantiate alike (reading a mesh file) are
+# instantiated once too: cmake/Mesh_saliency_instances.h, part of the header, declares them
+# extern; the owner's source, cmake/Mesh_saliency_instances.cpp, instantiates them and is linked
+# into every program. That source includes its headers itself rather than the precompiled one,
+# so that it compiles beside the header instead of after it (every program waits for both).
+option(MESH_SALIENCY_PRECOMPILED_HEADERS
+       "Compile the headers shared by the programs, and the templates they instantiate alike, once" ON)
 if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
+  # CMake makes the header for the sources of its owner that use it: an empty one.
   set(_pch_source "${CMAKE_BINARY_DIR}/mesh_saliency_pch.cpp")
   if(NOT EXISTS "${_pch_source}")
-    file(WRITE "${_pch_source}" "// The owner of the programs' precompiled header (cmake/Mesh_saliency_common.cmake).\n")
+    file(WRITE "${_pch_source}" "// The user of the programs' precompiled header in its owner (cmake/Mesh_saliency_common.cmake).\n")
   endif()
-  add_library(mesh_saliency_pch OBJECT "${_pch_source}")
+  add_library(mesh_saliency_pch OBJECT "${_pch_source}" "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp")
   target_link_libraries(mesh_saliency_pch PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
   target_compile_options(mesh_saliency_pch PRIVATE -Winvalid-pch)
   target_precompile_headers(mesh_saliency_pch PRIVATE
@@ -91,7 +98,10 @@ if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
     <CGAL/Mesh_saliency/evaluation.h>
     <CGAL/Mesh_saliency/seg_io.h>
     <CGAL/Mesh_saliency/shapes.h>
-    <CGAL/Mesh_saliency/color.h>)
+    <CGAL/Mesh_saliency/color.h>
+    "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.h")
+  set_source_files_properties("${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp" PROPERTIES
+                              SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 # mesh_saliency_program(<name> <source>...): an executable of this project.
@@ -101,5 +111,6 @@ function(mesh_saliency_program name)
   if(TARGET mesh_saliency_pch)
     target_compile_options(${name} PRIVATE -Winvalid-pch)
     target_precompile_headers(${name} REUSE_FROM mesh_saliency_pch)
+    target_link_libraries(${name} PRIVATE mesh_saliency_pch)
   endif()
 endfunction()

@@ -14,23 +14,46 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 set(MESH_SALIENCY_PSB_DIR "${PROJECT_SOURCE_DIR}/../shared/psb" CACHE PATH
     "Princeton Segmentation Benchmark data folder (optional, for reference-value tests)")
 
-# mesh_saliency_test(<name>): test/<name>.cpp, one Boost.Test executable, one CTest test.
+# The test suites: one Boost.Test program, test_mesh_saliency, in which each test_<name>.cpp is
+# the suite test_<name>, and one CTest test per suite (test_mesh_saliency --run_test=test_<name>).
+# One program rather than one per file: each program instantiated CGAL's meshes, readers and the
+# package's pipeline again, and their compilation was most of the test command's time. The files
+# are compiled in MESH_SALIENCY_TEST_UNITS translation units (CMake's unity build); 0 compiles
+# each on its own, e.g. to check that every file includes what it uses. The order balances the
+# two units (test_robustness and test_read_mesh are the heaviest files).
+set(MESH_SALIENCY_TEST_SUITES
+  test_robustness test_rings test_part_saliency test_vertex_saliency
+  test_read_mesh test_segmentation test_seg_io test_evaluation)
+set(MESH_SALIENCY_TEST_UNITS 2 CACHE STRING
+    "Translation units the test suites are compiled in (0: one per file)")
+
+set(_sources test_main.cpp)
+foreach(suite IN LISTS MESH_SALIENCY_TEST_SUITES)
+  list(APPEND _sources ${suite}.cpp)
+endforeach()
+mesh_saliency_program(test_mesh_saliency ${_sources})
+target_link_libraries(test_mesh_saliency PRIVATE Boost::unit_test_framework)
+target_compile_definitions(test_mesh_saliency PRIVATE BOOST_TEST_DYN_LINK
+    MESH_SALIENCY_PSB_DIR="${MESH_SALIENCY_PSB_DIR}")
+if(MESH_SALIENCY_TEST_UNITS GREATER 0)
+  list(LENGTH _sources _count)
+  math(EXPR _batch "(${_count} + ${MESH_SALIENCY_TEST_UNITS} - 1) / ${MESH_SALIENCY_TEST_UNITS}")
+  set_target_properties(test_mesh_saliency PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${_batch})
+  # A file of a unity build is an included file, so GCC takes the helpers in its anonymous
+  # namespace for a header's, which every includer would get a copy of; here each is included once.
+  target_compile_options(test_mesh_saliency PRIVATE -Wno-subobject-linkage)
+endif()
+foreach(suite IN LISTS MESH_SALIENCY_TEST_SUITES)
+  add_test(NAME ${suite} COMMAND test_mesh_saliency --run_test=${suite} --log_level=test_suite)
+endforeach()
+
+# mesh_saliency_test(<name>): test/<name>.cpp as a Boost.Test program of its own, one CTest test.
 function(mesh_saliency_test name)
   mesh_saliency_program(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE Boost::unit_test_framework)
-  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
-      MESH_SALIENCY_PSB_DIR="${MESH_SALIENCY_PSB_DIR}")
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite)
 endfunction()
-
-mesh_saliency_test(test_rings)
-mesh_saliency_test(test_vertex_saliency)
-mesh_saliency_test(test_part_saliency)
-mesh_saliency_test(test_evaluation)
-mesh_saliency_test(test_seg_io)
-mesh_saliency_test(test_segmentation)
-mesh_saliency_test(test_robustness)
-mesh_saliency_test(test_read_mesh)
 
 # The '.'-chained named parameters, in CGAL's own tree only, where parameters.h uses the tags
 # registered in CGAL/STL_Extension/internal/parameters_interface.h (.ci/upstream_tree.sh).

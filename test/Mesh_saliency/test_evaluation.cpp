@@ -4,7 +4,6 @@
 //
 // Author(s): The Mesh_saliency authors
 
-#define BOOST_TEST_MODULE test_evaluation
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Mesh_saliency/evaluation.h>
@@ -24,6 +23,9 @@
 #include <map>
 #include <string>
 #include <vector>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_evaluation).
+BOOST_AUTO_TEST_SUITE(test_evaluation)
 
 namespace MS = CGAL::Mesh_saliency;
 typedef CGAL::Epick K;
@@ -354,3 +356,5 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(princeton_reference_values, Mesh, Mesh_types)
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE part_saliency
 #include <boost/test/unit_test.hpp>
 #include <boost/mpl/list.hpp>
 
@@ -10,6 +9,9 @@
 
 #include <random>
 #include <set>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_part_saliency).
+BOOST_AUTO_TEST_SUITE(test_part_saliency)
 
 using namespace test_meshes;
 namespace ms = CGAL::Mesh_saliency;
@@ -159,3 +161,5 @@ BOOST_AUTO_TEST_CASE(invalid_use_is_reported)
   BOOST_CHECK_THROW(ms::Part_saliency<Surface_mesh>(mesh, msp::effective_area_weight(1.5)), std::invalid_argument);
   BOOST_CHECK_THROW(ms::Part_saliency<Surface_mesh>(mesh, msp::boundary_weight(-1.0)), std::invalid_argument);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

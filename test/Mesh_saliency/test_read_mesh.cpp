@@ -10,7 +10,6 @@
 // OFF variants, ASCII and binary, read as CGAL reads them; soups are repaired only when asked.
 // Every input is generated here.
 
-#define BOOST_TEST_MODULE test_read_mesh
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -26,6 +25,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_read_mesh).
+BOOST_AUTO_TEST_SUITE(test_read_mesh)
 
 namespace {
 
@@ -292,3 +294,5 @@ BOOST_AUTO_TEST_CASE(files)
                         [&](const ms::Mesh_read_error& e) { return std::string(e.what()) == missing_ply + ": cannot open the file"; });
   std::filesystem::remove_all(dir);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE rings
 #include <boost/test/unit_test.hpp>
 
 #include "test_meshes.h"
@@ -10,6 +9,9 @@
 
 #include <map>
 #include <set>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_rings).
+BOOST_AUTO_TEST_SUITE(test_rings)
 
 using namespace test_meshes;
 namespace msi = CGAL::Mesh_saliency::internal;
@@ -118,3 +120,5 @@ BOOST_AUTO_TEST_CASE(stamped_map_keeps_values_until_cleared)
   BOOST_TEST(map.insert(4, 1u));
   BOOST_TEST(map.at(4) == 1u);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

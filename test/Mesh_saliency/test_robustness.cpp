@@ -11,7 +11,6 @@
 // (saliency finite in [0, 1], every face in a segment with an id in range, every id used,
 // every segment edge-connected, metrics in their ranges).
 
-#define BOOST_TEST_MODULE test_robustness
 #include <boost/test/unit_test.hpp>
 #include <boost/mpl/list.hpp>
 
@@ -44,6 +43,9 @@
 #include <type_traits>
 #include <unistd.h>
 #include <vector>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_robustness).
+BOOST_AUTO_TEST_SUITE(test_robustness)
 
 using namespace test_meshes;
 namespace ms = CGAL::Mesh_saliency;
@@ -963,3 +965,5 @@ BOOST_AUTO_TEST_CASE(fuzz_pinched_triangle_stays_its_own_segment)
   BOOST_TEST(ids[34] != ids[0]); // the pinched triangle (face 34) is not in the disc's segment
   check_all(m, valid);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -4,7 +4,6 @@
 //
 // Author(s): The Mesh_saliency authors
 
-#define BOOST_TEST_MODULE test_seg_io
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Mesh_saliency/seg_io.h>
@@ -25,6 +24,9 @@
 #include <string>
 #include <unistd.h>
 #include <vector>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_seg_io).
+BOOST_AUTO_TEST_SUITE(test_seg_io)
 
 namespace MS = CGAL::Mesh_saliency;
 typedef CGAL::Epick K;
@@ -186,3 +188,5 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(off_face_order_is_kept, Mesh, Mesh_types)
   check_error([&] { MS::read_seg(seg_file.path, m, ids_map); }, seg_file.path, 3, "8 faces");
   BOOST_TEST(ids[*faces(m).begin()] == 10);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

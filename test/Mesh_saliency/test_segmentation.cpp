@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE segmentation
 #include <boost/test/unit_test.hpp>
 #include <boost/mpl/list.hpp>
 
@@ -19,6 +18,9 @@
 #include <numeric>
 #include <random>
 #include <set>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_segmentation).
+BOOST_AUTO_TEST_SUITE(test_segmentation)
 
 using namespace test_meshes;
 namespace ms = CGAL::Mesh_saliency;
@@ -653,3 +655,5 @@ BOOST_AUTO_TEST_CASE(a_target_above_the_parts_found_is_reached)
   BOOST_TEST(count == num_faces(tiny));
   check_valid_segmentation(tiny, ids, count);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

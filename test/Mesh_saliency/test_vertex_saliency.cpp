@@ -1,4 +1,3 @@
-#define BOOST_TEST_MODULE vertex_saliency
 #include <boost/test/unit_test.hpp>
 #include <boost/mpl/list.hpp>
 
@@ -12,6 +11,9 @@
 
 #include <cmath>
 #include <map>
+
+// One suite per file, named after the file: CTest runs it alone (--run_test=test_vertex_saliency).
+BOOST_AUTO_TEST_SUITE(test_vertex_saliency)
 
 using namespace test_meshes;
 namespace ms = CGAL::Mesh_saliency;
@@ -338,3 +340,5 @@ BOOST_AUTO_TEST_CASE(parallel_mesh_copy_reports_bad_input_like_the_sequential_on
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()
