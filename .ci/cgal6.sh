@@ -26,6 +26,6 @@ echo "$log" | grep -E "CGAL|Mesh_saliency" || true
 grep -q "^CGAL_DIR:[A-Z]*=$config\$" "$build/CMakeCache.txt" || { echo "error: $build does not use $config" >&2; exit 1; }
 echo "+ cmake --build $build -j2"
 cmake --build "$build" -j2
-echo "+ ctest --test-dir $build --output-on-failure"
-ctest --test-dir "$build" --output-on-failure
+echo "+ ctest --test-dir $build -j2 --output-on-failure"
+ctest --test-dir "$build" -j2 --output-on-failure
 echo "CGAL $name: $(( $(date +%s) - start )) s"

@@ -25,14 +25,14 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 flags="-O1 -g1 -DNDEBUG"
 # The test programs only: each CGAL-heavy file takes minutes under ASan, and the examples and
 # the benchmark programs (SDF) run unsanitized in the README's test command already.
-options="-DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_BUILD_DOC=OFF -DMESH_SALIENCY_BUILD_EXAMPLES=OFF -DMESH_SALIENCY_BUILD_BENCHMARK=OFF"
+options="-DMESH_SALIENCY_SANITIZE=ON -DMESH_SALIENCY_TEST_UNITS=2 -DMESH_SALIENCY_BUILD_DOC=OFF -DMESH_SALIENCY_BUILD_EXAMPLES=OFF -DMESH_SALIENCY_BUILD_BENCHMARK=OFF"
 echo "+ cmake -S . -B $build $options -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=\"$flags\""
 cmake -S . -B "$build" $options -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
 echo "+ cmake --build $build -j2"
 cmake --build "$build" -j2
-echo "+ ctest --test-dir $build --output-on-failure"
-ctest --test-dir "$build" --output-on-failure
+echo "+ ctest --test-dir $build -j2 --output-on-failure"
+ctest --test-dir "$build" -j2 --output-on-failure
 echo "sanitized test suite: $(( $(date +%s) - start )) s"
 
 if [ "$fuzz_seconds" -gt 0 ]; then

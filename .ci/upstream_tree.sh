@@ -68,7 +68,7 @@ for part in examples test; do
     -DCGAL_DIR="$cgal/lib/cmake/CGAL" -DMESH_SALIENCY_WERROR=ON >/dev/null
   echo "+ cmake --build $dir -j2"
   cmake --build "$dir" -j2
-  echo "+ ctest --test-dir $dir --output-on-failure"
-  ctest --test-dir "$dir" --output-on-failure
+  echo "+ ctest --test-dir $dir -j2 --output-on-failure"
+  ctest --test-dir "$dir" -j2 --output-on-failure
 done
 echo "upstream tree: $(( $(date +%s) - start )) s"

@@ -18,13 +18,15 @@ set(MESH_SALIENCY_PSB_DIR "${PROJECT_SOURCE_DIR}/../shared/psb" CACHE PATH
 # the suite test_<name>, and one CTest test per suite (test_mesh_saliency --run_test=test_<name>).
 # One program rather than one per file: each program instantiated CGAL's meshes, readers and the
 # package's pipeline again, and their compilation was most of the test command's time. The files
-# are compiled in MESH_SALIENCY_TEST_UNITS translation units (CMake's unity build); 0 compiles
-# each on its own, e.g. to check that every file includes what it uses. The order balances the
-# two units (test_robustness and test_read_mesh are the heaviest files).
+# are compiled in MESH_SALIENCY_TEST_UNITS translation units (CMake's unity build): one by
+# default, the least compilation, which the other programs' compilation runs beside; more where
+# nothing else is built (.ci/sanitizers.sh uses 2); 0 compiles each file on its own, e.g. to
+# check that every file includes what it uses. The order balances two units (test_robustness and
+# test_read_mesh are the heaviest files).
 set(MESH_SALIENCY_TEST_SUITES
   test_robustness test_rings test_part_saliency test_vertex_saliency
   test_read_mesh test_segmentation test_seg_io test_evaluation)
-set(MESH_SALIENCY_TEST_UNITS 2 CACHE STRING
+set(MESH_SALIENCY_TEST_UNITS 1 CACHE STRING
     "Translation units the test suites are compiled in (0: one per file)")
 
 set(_sources test_main.cpp)
@@ -42,6 +44,14 @@ if(MESH_SALIENCY_TEST_UNITS GREATER 0)
   # A file of a unity build is an included file, so GCC takes the helpers in its anonymous
   # namespace for a header's, which every includer would get a copy of; here each is included once.
   target_compile_options(test_mesh_saliency PRIVATE -Wno-subobject-linkage)
+endif()
+# Optimised at -O1 in the optimised configurations: most of the program's compile time went
+# to -O3's optimisations (82% of it, measured with -ftime-report), which the suites, a few
+# seconds of run time, do not need; -O1 keeps the precompiled header valid (it defines
+# __OPTIMIZE__, as -O3 does). The examples and the benchmark programs keep the configuration's.
+option(MESH_SALIENCY_TESTS_AT_O1 "Compile the test suites at -O1 in Release and RelWithDebInfo" ON)
+if(MESH_SALIENCY_TESTS_AT_O1)
+  target_compile_options(test_mesh_saliency PRIVATE $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O1>)
 endif()
 foreach(suite IN LISTS MESH_SALIENCY_TEST_SUITES)
   add_test(NAME ${suite} COMMAND test_mesh_saliency --run_test=${suite} --log_level=test_suite)

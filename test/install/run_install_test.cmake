@@ -25,7 +25,10 @@ foreach(file include/CGAL/mesh_saliency.h share/cmake/Mesh_saliency/Mesh_salienc
     message(FATAL_ERROR "not installed: ${file}")
   endif()
 endforeach()
+# Optimised at -O1 rather than Release's -O3: the test is about finding, compiling and linking,
+# and its program, compiled with no precompiled header, was the longest test of the suite.
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${PREFIX}/build" "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}"
+    "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
     "-DCMAKE_PREFIX_PATH=${PREFIX}/usr" "-DCGAL_DIR=${CGAL_DIR}")
 run(${CMAKE_COMMAND} --build "${PREFIX}/build")
 run("${PREFIX}/build/use_mesh_saliency")
