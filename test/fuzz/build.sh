@@ -26,5 +26,5 @@ echo "+ $cxx ... -o $out/fuzz_pipeline"
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -fsanitize-ignorelist="$here/ubsan_ignorelist.txt" \
   -Wall -Wextra -Wpedantic -Wshadow -Werror \
-  -isystem /usr/include/eigen3 -I "$repo/include" \
+  -I "$repo/include" \
   "$here/fuzz_pipeline.cpp" -o "$out/fuzz_pipeline" -lgmp -lmpfr
