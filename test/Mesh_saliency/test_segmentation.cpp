@@ -359,6 +359,51 @@ BOOST_AUTO_TEST_CASE(segmentation_is_deterministic_and_mesh_types_agree)
   BOOST_TEST(a == p);
 }
 
+// Concave creases are told from convex ones by the mesh's orientation, not by the faces' own:
+// the same triangles listed the other way round (oriented inwards) give the same segments.
+// (Before, the inward mesh of the default shape gave 13 segments instead of 6.)
+BOOST_AUTO_TEST_CASE(inward_oriented_faces_give_the_same_segmentation)
+{
+  ms::Generated_shape shape = ms::make_default_shape();
+  const Surface_mesh outward = to_mesh<Surface_mesh>(shape);
+  for(auto& t : shape.triangles)
+    std::swap(t[1], t[2]);
+  const Surface_mesh inward = to_mesh<Surface_mesh>(shape);
+  BOOST_TEST(msi::make_mesh_arrays(outward, CGAL::parameters::default_values(), "test").orientation == 1.0);
+  BOOST_TEST(msi::make_mesh_arrays(inward, CGAL::parameters::default_values(), "test").orientation == -1.0);
+  std::size_t c_out = 0, c_in = 0;
+  const auto a = segment(outward, c_out);
+  const auto b = segment(inward, c_in);
+  BOOST_TEST(c_out == c_in);
+  BOOST_TEST(a == b);
+  // boundaries kept only where most of their length runs along creases
+  const auto np = msp::crease_fraction(0.8);
+  BOOST_TEST(segment(outward, c_out, np) == segment(inward, c_in, np));
+  BOOST_TEST(c_out == c_in);
+}
+
+// On an open mesh, the orientation does not depend on where the mesh lies (the signed volume
+// is taken from the vertices' centroid, not from the origin).
+BOOST_AUTO_TEST_CASE(orientation_of_an_open_mesh_does_not_depend_on_its_position)
+{
+  const ms::Generated_shape shape = ms::make_default_shape();
+  ms::Generated_shape open = shape, moved = shape;
+  open.triangles.clear();
+  for(std::size_t t = 0; t < shape.triangles.size(); ++t)
+    if(shape.part_of_triangle[t] != 1) // without the head: a hole at the neck
+      open.triangles.push_back(shape.triangles[t]);
+  moved.triangles = open.triangles;
+  for(auto& p : moved.points)
+    p = {p[0] + 40.0, p[1] - 25.0, p[2] + 60.0};
+  for(auto& t : open.triangles)
+    std::swap(t[1], t[2]);
+  for(auto& t : moved.triangles)
+    std::swap(t[1], t[2]);
+  const auto np = CGAL::parameters::default_values();
+  BOOST_TEST(msi::make_mesh_arrays(to_mesh<Surface_mesh>(open), np, "test").orientation == -1.0);
+  BOOST_TEST(msi::make_mesh_arrays(to_mesh<Surface_mesh>(moved), np, "test").orientation == -1.0);
+}
+
 BOOST_AUTO_TEST_CASE(a_sphere_has_no_feature_and_stays_whole)
 {
   const auto mesh = to_mesh<Surface_mesh>(ms::make_icosphere(4));

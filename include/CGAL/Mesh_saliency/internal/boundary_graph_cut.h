@@ -39,7 +39,7 @@ inline Edge_geometry edge_geometry(const Mesh_arrays& mesh, Index f, int side)
   e.one_minus_cos = std::max(0.0, 1.0 - dot(mesh.face_normals[f], mesh.face_normals[g]));
   for(Index c : mesh.face_vertices[g])
     if(c != a && c != b)
-      e.concave = dot(mesh.face_normals[f], mesh.points[c] - mesh.points[a]) > 0;
+      e.concave = mesh.orientation * dot(mesh.face_normals[f], mesh.points[c] - mesh.points[a]) > 0;
   return e;
 }
 

@@ -112,9 +112,28 @@ struct Mesh_arrays
   Array<Vec3> vertex_normals; // unit length, or zero for an isolated vertex
   Array<double> face_areas;
   double total_area = 0;
+  double orientation = 1; // +1 if the faces are oriented outwards (positive signed volume), -1 if inwards
   Compressed_rows vertex_neighbors; // adjacent vertices, in the order of the halfedges around the vertex
   Compressed_rows vertex_faces;     // incident faces
 };
+
+// +1 if the mesh's faces are oriented outwards (positive signed volume), -1 otherwise: what
+// tells a protrusion from a pit and a concave crease from a convex one, whichever way the
+// faces of a closed mesh are oriented. The volume is that of the cones from the centroid of the
+// vertices, so that on an open mesh too the answer does not change when the mesh is moved.
+inline double outward_orientation(const Mesh_arrays& mesh)
+{
+  Vec3 centroid{0, 0, 0};
+  for(const Vec3& p : mesh.points)
+    centroid = centroid + p;
+  if(!mesh.points.empty())
+    centroid = (1.0 / double(mesh.points.size())) * centroid;
+  double six_volume = 0;
+  for(const auto& fv : mesh.face_vertices)
+    six_volume += dot(mesh.points[fv[0]] - centroid,
+                      cross(mesh.points[fv[1]] - centroid, mesh.points[fv[2]] - centroid));
+  return six_volume < 0 ? -1.0 : 1.0;
+}
 
 template <class TriangleMesh>
 void check_triangle_mesh(const TriangleMesh& tm, const char* function_name)
@@ -345,6 +364,7 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
       m.vertex_normals[v] = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
     }
   });
+  m.orientation = outward_orientation(m);
   return m;
 }
 

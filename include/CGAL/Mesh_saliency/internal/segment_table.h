@@ -210,7 +210,8 @@ public:
           const auto& fv = mesh_.face_vertices[f];
           const double length = distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
           const Index third = opposite_vertex(g, fv[side], fv[(side + 1) % 3]);
-          const bool concave = dot(mesh_.face_normals[f], mesh_.points[third] - mesh_.points[fv[side]]) > 0;
+          const bool concave =
+            mesh_.orientation * dot(mesh_.face_normals[f], mesh_.points[third] - mesh_.points[fv[side]]) > 0;
           const double concavity = concave ? 0.5 * (1.0 - dot(mesh_.face_normals[f], mesh_.face_normals[g])) : 0.0;
           visit(Index(f), g, length, concavity);
         }

@@ -82,15 +82,6 @@ struct Vertex_factors
   Array<char> has_ring; // false for an isolated vertex
 };
 
-// +1 if the mesh's faces are oriented outwards (positive signed volume), -1 otherwise.
-inline double outward_orientation(const Mesh_arrays& mesh)
-{
-  double six_volume = 0;
-  for(const auto& fv : mesh.face_vertices)
-    six_volume += dot(mesh.points[fv[0]], cross(mesh.points[fv[1]], mesh.points[fv[2]]));
-  return six_volume < 0 ? -1.0 : 1.0;
-}
-
 inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings, double orientation,
                                    K_ring& workspace, std::size_t first, std::size_t last, Vertex_factors& out)
 {
@@ -151,7 +142,7 @@ inline void compute_all_vertex_factors(const Mesh_arrays& mesh, const Saliency_s
   factors.boundary_strength.resize(n);
   factors.relative_size.resize(n);
   factors.has_ring.resize(n);
-  const double orientation = outward_orientation(mesh);
+  const double orientation = mesh.orientation;
   for_each_block_with_workspace(
       n, parallel, [&mesh] { return K_ring(mesh); },
       [&](K_ring& ring, std::size_t first, std::size_t last) {
