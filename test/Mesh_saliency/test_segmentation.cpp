@@ -383,7 +383,7 @@ BOOST_AUTO_TEST_CASE(inward_oriented_faces_give_the_same_segmentation)
 }
 
 // On an open mesh, the orientation does not depend on where the mesh lies (the signed volume
-// is taken from the vertices' centroid, not from the origin).
+// is taken from the vertices' centroid: taken from the origin, it is +1 for the moved one).
 BOOST_AUTO_TEST_CASE(orientation_of_an_open_mesh_does_not_depend_on_its_position)
 {
   const ms::Generated_shape shape = ms::make_default_shape();
@@ -394,7 +394,7 @@ BOOST_AUTO_TEST_CASE(orientation_of_an_open_mesh_does_not_depend_on_its_position
       open.triangles.push_back(shape.triangles[t]);
   moved.triangles = open.triangles;
   for(auto& p : moved.points)
-    p = {p[0] + 40.0, p[1] - 25.0, p[2] + 60.0};
+    p = {p[0] + 40.0, p[1] + 60.0, p[2] + 60.0};
   for(auto& t : open.triangles)
     std::swap(t[1], t[2]);
   for(auto& t : moved.triangles)

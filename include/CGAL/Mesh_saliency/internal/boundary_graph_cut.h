@@ -21,28 +21,6 @@ namespace CGAL {
 namespace Mesh_saliency {
 namespace internal {
 
-// Shared edge of faces f and g: its length and whether the surface folds inwards there.
-struct Edge_geometry
-{
-  double length = 0;
-  bool concave = false;
-  double one_minus_cos = 0; // 1 - cos of the dihedral angle between the face normals
-};
-
-inline Edge_geometry edge_geometry(const Mesh_arrays& mesh, Index f, int side)
-{
-  const Index g = mesh.face_neighbors[f][side];
-  const auto& fv = mesh.face_vertices[f];
-  const Index a = fv[side], b = fv[(side + 1) % 3];
-  Edge_geometry e;
-  e.length = distance(mesh.points[a], mesh.points[b]);
-  e.one_minus_cos = std::max(0.0, 1.0 - dot(mesh.face_normals[f], mesh.face_normals[g]));
-  for(Index c : mesh.face_vertices[g])
-    if(c != a && c != b)
-      e.concave = mesh.orientation * dot(mesh.face_normals[f], mesh.points[c] - mesh.points[a]) > 0;
-  return e;
-}
-
 // Minimum s-t cut by Boost.Graph's Boykov-Kolmogorov max-flow on a compressed sparse row
 // graph. Arcs 2i and 2i+1 must be each other's reverse. Returns, per node, whether it lies
 // on the source side of the cut.

@@ -135,6 +135,29 @@ inline double outward_orientation(const Mesh_arrays& mesh)
   return six_volume < 0 ? -1.0 : 1.0;
 }
 
+// The edge on side `side` of face f (from its vertex `side` to the next), shared with the face g
+// across it: its length and whether the surface folds inwards there (for the outside of the mesh).
+struct Edge_geometry
+{
+  double length = 0;
+  bool concave = false;
+  double one_minus_cos = 0; // 1 - cos of the dihedral angle between the face normals
+};
+
+inline Edge_geometry edge_geometry(const Mesh_arrays& mesh, Index f, int side)
+{
+  const Index g = mesh.face_neighbors[f][side];
+  const auto& fv = mesh.face_vertices[f];
+  const Index a = fv[side], b = fv[(side + 1) % 3];
+  Edge_geometry e;
+  e.length = distance(mesh.points[a], mesh.points[b]);
+  e.one_minus_cos = std::max(0.0, 1.0 - dot(mesh.face_normals[f], mesh.face_normals[g]));
+  for(Index c : mesh.face_vertices[g])
+    if(c != a && c != b)
+      e.concave = mesh.orientation * dot(mesh.face_normals[f], mesh.points[c] - mesh.points[a]) > 0;
+  return e;
+}
+
 template <class TriangleMesh>
 void check_triangle_mesh(const TriangleMesh& tm, const char* function_name)
 {

@@ -53,9 +53,8 @@ inline double crown_diameter(const K_ring& ring, std::size_t i, const Vec3& cent
 // centroids drift sideways even on a flat patch; there only the path's component along
 // the vertex normal counts, so that a flat open border is not mistaken for a protrusion.
 // With convex_only, a vertex that lies behind the outermost crown centroid along its
-// outward normal (a pit, not a protrusion) gets 0; orientation is +1 or -1, the sign that
-// makes the mesh's normals point outwards.
-inline double protrusion_degree(const K_ring& ring, bool convex_only, double orientation)
+// outward normal (a pit, not a protrusion) gets 0 (outward: as Mesh_arrays::orientation says).
+inline double protrusion_degree(const K_ring& ring, bool convex_only)
 {
   const std::size_t K = ring.number_of_crowns() - 1;
   if(K == 0)
@@ -71,7 +70,7 @@ inline double protrusion_degree(const K_ring& ring, bool convex_only, double ori
     path_length += ring.touches_border() ? std::fabs(dot(c - previous, normal)) : distance(previous, c);
     previous = c;
   }
-  if(convex_only && orientation * dot(mesh.points[v] - c, normal) <= 0)
+  if(convex_only && mesh.orientation * dot(mesh.points[v] - c, normal) <= 0)
     return 0;
   const double diameter = crown_diameter(ring, K, c);
   return diameter > 0 ? path_length / diameter : 0;

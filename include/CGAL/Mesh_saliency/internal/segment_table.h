@@ -207,13 +207,8 @@ public:
           const Index g = mesh_.face_neighbors[f][side];
           if(g == no_index || g < f)
             continue;
-          const auto& fv = mesh_.face_vertices[f];
-          const double length = distance(mesh_.points[fv[side]], mesh_.points[fv[(side + 1) % 3]]);
-          const Index third = opposite_vertex(g, fv[side], fv[(side + 1) % 3]);
-          const bool concave =
-            mesh_.orientation * dot(mesh_.face_normals[f], mesh_.points[third] - mesh_.points[fv[side]]) > 0;
-          const double concavity = concave ? 0.5 * (1.0 - dot(mesh_.face_normals[f], mesh_.face_normals[g])) : 0.0;
-          visit(Index(f), g, length, concavity);
+          const Edge_geometry e = edge_geometry(mesh_, Index(f), side);
+          visit(Index(f), g, e.length, e.concave ? 0.5 * e.one_minus_cos : 0.0);
         }
     };
     Boundary all_edges;
@@ -279,13 +274,6 @@ public:
   }
 
 private:
-  Index opposite_vertex(Index face, Index a, Index b) const
-  {
-    for(Index c : mesh_.face_vertices[face])
-      if(c != a && c != b) return c;
-    return a;
-  }
-
   const Mesh_arrays& mesh_;
   std::vector<Index>& segment_of_;
   std::vector<std::vector<Index>> faces_;

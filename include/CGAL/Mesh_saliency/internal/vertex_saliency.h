@@ -82,8 +82,8 @@ struct Vertex_factors
   Array<char> has_ring; // false for an isolated vertex
 };
 
-inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings, double orientation,
-                                   K_ring& workspace, std::size_t first, std::size_t last, Vertex_factors& out)
+inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings, K_ring& workspace,
+                                   std::size_t first, std::size_t last, Vertex_factors& out)
 {
   // The loop works on a local K_ring, moved in from the thread's workspace and back: the
   // compiler then keeps its members (epoch, array pointers) in registers, which it could not
@@ -100,7 +100,7 @@ inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_setti
     }
     ring.collect(v, unsigned(settings.number_of_rings));
     out.has_ring[v] = 1;
-    out.protrusion[v] = protrusion_degree(ring, settings.convex_protrusion_only, orientation);
+    out.protrusion[v] = protrusion_degree(ring, settings.convex_protrusion_only);
     out.boundary_strength[v] =
         boundary_strength(mesh, ring.faces(), [&ring](std::size_t f) { return ring.contains_face(f); });
     double area = 0;
@@ -142,11 +142,10 @@ inline void compute_all_vertex_factors(const Mesh_arrays& mesh, const Saliency_s
   factors.boundary_strength.resize(n);
   factors.relative_size.resize(n);
   factors.has_ring.resize(n);
-  const double orientation = mesh.orientation;
   for_each_block_with_workspace(
       n, parallel, [&mesh] { return K_ring(mesh); },
       [&](K_ring& ring, std::size_t first, std::size_t last) {
-        compute_vertex_factors(mesh, settings, orientation, ring, first, last, factors);
+        compute_vertex_factors(mesh, settings, ring, first, last, factors);
       });
 }
 
