@@ -79,8 +79,10 @@ if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
   if(NOT EXISTS "${_pch_source}")
     file(WRITE "${_pch_source}" "// The user of the programs' precompiled header in its owner (cmake/Mesh_saliency_common.cmake).\n")
   endif()
-  add_library(mesh_saliency_pch OBJECT "${_pch_source}" "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp")
+  add_library(mesh_saliency_pch OBJECT "${_pch_source}" "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp"
+                                       "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_core.cpp")
   target_link_libraries(mesh_saliency_pch PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
+  target_compile_definitions(mesh_saliency_pch PUBLIC CGAL_MESH_SALIENCY_COMPILED_CORE)
   target_compile_options(mesh_saliency_pch PRIVATE -Winvalid-pch)
   target_precompile_headers(mesh_saliency_pch PRIVATE
     <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -100,7 +102,8 @@ if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
     <CGAL/Mesh_saliency/shapes.h>
     <CGAL/Mesh_saliency/color.h>
     "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.h")
-  set_source_files_properties("${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp" PROPERTIES
+  set_source_files_properties("${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp"
+                              "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_core.cpp" PROPERTIES
                               SKIP_PRECOMPILE_HEADERS ON)
 endif()
 

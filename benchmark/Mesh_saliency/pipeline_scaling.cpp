@@ -21,7 +21,7 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 
@@ -49,6 +49,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 // ---------------------------------------------------------------------------------------
@@ -282,6 +283,22 @@ struct Source
   int first = 6, last = 9; // levels, or numbers of subdivisions
 };
 
+// Reads into a Surface_mesh, then copies into the other mesh types: the Surface_mesh reader is
+// compiled once for all the project's programs (cmake/Mesh_saliency_instances.h), and CGAL's
+// repairing reader for each other mesh type took a third of this program's compile time.
+template <class Mesh>
+void read_mesh_file(const std::string& file, Mesh& mesh)
+{
+  if constexpr(std::is_same_v<Mesh, Surface_mesh>)
+    ms::read_polygon_mesh_checked(file, mesh);
+  else
+  {
+    Surface_mesh read;
+    ms::read_polygon_mesh_checked(file, read);
+    CGAL::copy_face_graph(read, mesh);
+  }
+}
+
 // One child run: builds the mesh, times the baseline, runs the pipeline; prints one line
 // "RESULT key value key value ...".
 template <class Mesh>
@@ -306,7 +323,7 @@ int run_one(const Source& source, int size)
     }
     else
     {
-      ms::read_polygon_mesh_checked(source.file, mesh);
+      read_mesh_file(source.file, mesh);
       if(!CGAL::is_triangle_mesh(mesh))
         throw std::runtime_error(source.file + ": not a triangle mesh");
       for(int s = 0; s < size; ++s)

@@ -15,6 +15,7 @@
 
 #include <CGAL/mesh_saliency.h>
 #include <CGAL/Mesh_saliency/IO/read_mesh.h>
+#include <CGAL/Mesh_saliency/internal/vertex_factors.h>
 #include <CGAL/Mesh_saliency/shapes.h>
 
 #include <malloc.h>

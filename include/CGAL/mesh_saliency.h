@@ -166,4 +166,8 @@ std::pair<double, double> vertex_saliency_values(const TriangleMesh& tm, VertexS
 } // namespace Mesh_saliency
 } // namespace CGAL
 
+#if CGAL_MESH_SALIENCY_CORE_DEFINED
+#  include <CGAL/Mesh_saliency/internal/vertex_saliency_impl.h>
+#endif
+
 #endif // CGAL_MESH_SALIENCY_H

@@ -350,4 +350,8 @@ Segmentation_hierarchy segmentation_hierarchy_via_saliency_values(
 } // namespace Mesh_saliency
 } // namespace CGAL
 
+#if CGAL_MESH_SALIENCY_CORE_DEFINED
+#  include <CGAL/Mesh_saliency/internal/segmentation_impl.h>
+#endif
+
 #endif // CGAL_SALIENCY_SEGMENTATION_H

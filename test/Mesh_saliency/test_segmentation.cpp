@@ -9,6 +9,7 @@
 #include <CGAL/Mesh_saliency/internal/opposite_features.h>
 #include <CGAL/Mesh_saliency/internal/region_growing.h>
 #include <CGAL/Mesh_saliency/internal/salient_features.h>
+#include <CGAL/Mesh_saliency/internal/segmentation_steps.h>
 
 #include <boost/property_map/property_map.hpp>
 

@@ -201,24 +201,15 @@ descriptors_by_index(const Range& range, const IndexMap& index, std::size_t n, c
   return at;
 }
 
-// The copy of `tm` that the algorithms work on, indexed by the vertex and face index maps of
-// `np`. With `parallel`, its loops run on TBB's threads; every element is computed on its own,
-// and sums run in the same order either way, so the copy is the same.
-template <class TriangleMesh, class NamedParameters>
-Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, const char* function_name,
-                             bool parallel = false)
+// make_mesh_arrays(), from the traits and maps of the named parameters: a template on their
+// types only, so that the calls with different named parameters but the same maps (every
+// public function's defaults) share one instance.
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class VertexIndexMap, class FaceIndexMap>
+Mesh_arrays make_mesh_arrays_from_maps(const TriangleMesh& tm, const GeomTraits& gt, const VertexPointMap& vpm,
+                                       const VertexIndexMap& vim, const FaceIndexMap& fim,
+                                       const char* function_name, bool parallel)
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
-
-  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
-  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tm));
-  const auto vim = get_initialized_vertex_index_map(tm, np);
-  const auto fim = get_initialized_face_index_map(tm, np);
   const halfedge_descriptor null_halfedge = boost::graph_traits<TriangleMesh>::null_halfedge();
 
   Mesh_arrays m;
@@ -389,6 +380,24 @@ Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, 
   });
   m.orientation = outward_orientation(m);
   return m;
+}
+
+// The copy of `tm` that the algorithms work on, indexed by the vertex and face index maps of
+// `np`. With `parallel`, its loops run on TBB's threads; every element is computed on its own,
+// and sums run in the same order either way, so the copy is the same.
+template <class TriangleMesh, class NamedParameters>
+Mesh_arrays make_mesh_arrays(const TriangleMesh& tm, const NamedParameters& np, const char* function_name,
+                             bool parallel = false)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                   get_const_property_map(CGAL::vertex_point, tm));
+  return make_mesh_arrays_from_maps(tm, gt, vpm, get_initialized_vertex_index_map(tm, np),
+                                    get_initialized_face_index_map(tm, np), function_name, parallel);
 }
 
 // The number of mean edge lengths in `width` times the square root of the surface area: a

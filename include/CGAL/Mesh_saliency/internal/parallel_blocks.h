@@ -10,6 +10,7 @@
 #include <CGAL/use.h>
 
 #include <cstddef>
+#include <functional>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/blocked_range.h>
@@ -24,6 +25,18 @@ namespace internal {
 // Below this many elements a loop stays sequential: starting the threads would cost more.
 constexpr std::size_t minimum_parallel_size = 4096;
 
+#ifdef CGAL_LINKED_WITH_TBB
+// TBB's loop over blocks of [0, n), for any body: not a template, so that TBB's machinery is
+// compiled once per program rather than once per loop body (each of make_mesh_arrays()'s loops
+// for each mesh type; in the test program, 2,376 instances and a quarter of its object code).
+// The indirect call is once per block.
+inline void parallel_for_blocks(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
+                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+}
+#endif
+
 // Calls body(first, last) on blocks covering [0, n): from TBB's threads if `parallel` (and
 // TBB is linked and n is large enough), else once on the whole range. The body must only
 // write to the elements of its block, so that the result does not depend on the blocks.
@@ -33,8 +46,7 @@ void for_each_block(std::size_t n, bool parallel, const Body& body)
 #ifdef CGAL_LINKED_WITH_TBB
   if(parallel && n >= minimum_parallel_size)
   {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
-                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    parallel_for_blocks(n, body);
     return;
   }
 #else

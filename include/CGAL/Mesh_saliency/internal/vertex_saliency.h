@@ -7,19 +7,17 @@
 #ifndef CGAL_MESH_SALIENCY_INTERNAL_VERTEX_SALIENCY_H
 #define CGAL_MESH_SALIENCY_INTERNAL_VERTEX_SALIENCY_H
 
-#include <CGAL/Mesh_saliency/internal/boundary_strength.h>
-#include <CGAL/Mesh_saliency/internal/protrusion_degree.h>
+// The vertex saliency's settings and entry point; its definition is in vertex_saliency_impl.h,
+// the factors in vertex_factors.h.
+
+#include <CGAL/Mesh_saliency/internal/compiled_core.h>
+#include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 #include <CGAL/Mesh_saliency/internal/part_saliency.h>
-#include <CGAL/Mesh_saliency/internal/rings.h>
-#include <CGAL/Mesh_saliency/internal/parallel_blocks.h>
 #include <CGAL/Mesh_saliency/parameters.h>
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -82,106 +80,11 @@ struct Vertex_factors
   Array<char> has_ring; // false for an isolated vertex
 };
 
-inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings, K_ring& workspace,
-                                   std::size_t first, std::size_t last, Vertex_factors& out)
-{
-  // The loop works on a local K_ring, moved in from the thread's workspace and back: the
-  // compiler then keeps its members (epoch, array pointers) in registers, which it could not
-  // through a reference, as any store of an index might alias them (6% more instructions).
-  K_ring ring = std::move(workspace);
-  const double inverse_total_area = mesh.total_area > 0 ? 1.0 / mesh.total_area : 0.0;
-  for(std::size_t v = first; v < last; ++v)
-  {
-    if(mesh.vertex_faces.size(v) == 0 && mesh.vertex_neighbors.size(v) == 0)
-    {
-      out.protrusion[v] = out.boundary_strength[v] = out.relative_size[v] = 0;
-      out.has_ring[v] = 0;
-      continue;
-    }
-    ring.collect(v, unsigned(settings.number_of_rings));
-    out.has_ring[v] = 1;
-    out.protrusion[v] = protrusion_degree(ring, settings.convex_protrusion_only);
-    out.boundary_strength[v] =
-        boundary_strength(mesh, ring.faces(), [&ring](std::size_t f) { return ring.contains_face(f); });
-    double area = 0;
-    for(std::size_t f : ring.faces())
-      area += mesh.face_areas[f];
-    out.relative_size[v] = area * inverse_total_area;
-  }
-  workspace = std::move(ring);
-}
-
-// Min-max normalisation to [0, 1] over the vertices that have a ring (the others get 0),
-// with a floor on the range: plain min-max would stretch the sampling noise of a shape
-// without features (a sphere) over [0, 1]; with the floor, variations smaller than it stay
-// small. A factor that is constant over the mesh normalises to 0 everywhere.
-inline void normalize_min_max(Array<double>& values, const Array<char>& has_ring, double range_floor,
-                              bool parallel = false)
-{
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for(std::size_t i = 0; i < values.size(); ++i)
-    if(has_ring[i])
-    {
-      lo = (std::min)(lo, values[i]);
-      hi = (std::max)(hi, values[i]);
-    }
-  const double range = (std::max)(hi - lo, range_floor);
-  for_each_block(values.size(), parallel, [&](std::size_t first, std::size_t last) {
-    for(std::size_t i = first; i < last; ++i)
-      values[i] = (has_ring[i] && range > 0) ? (values[i] - lo) / range : 0.0;
-  });
-}
-
-// The raw factors of every vertex, with TBB if `parallel` (and TBB is linked): every vertex
-// is computed on its own, so the values are the same as sequentially.
-inline void compute_all_vertex_factors(const Mesh_arrays& mesh, const Saliency_settings& settings,
-                                       Vertex_factors& factors, bool parallel)
-{
-  const std::size_t n = mesh.number_of_vertices;
-  factors.protrusion.resize(n);
-  factors.boundary_strength.resize(n);
-  factors.relative_size.resize(n);
-  factors.has_ring.resize(n);
-  for_each_block_with_workspace(
-      n, parallel, [&mesh] { return K_ring(mesh); },
-      [&](K_ring& ring, std::size_t first, std::size_t last) {
-        compute_vertex_factors(mesh, settings, ring, first, last, factors);
-      });
-}
-
-// Computes the normalised factors and the saliency of every vertex, indexed as in `mesh`.
-inline std::vector<double> compute_vertex_saliency(const Mesh_arrays& mesh, const Saliency_settings& settings,
-                                                   Vertex_factors& factors, bool parallel = false)
-{
-  const std::size_t n = mesh.number_of_vertices;
-  compute_all_vertex_factors(mesh, settings, factors, parallel);
-
-  // Range floors: PD 1/2 is a hemispherical cap (tan(pi/4)/2); BS 0.1 a mean dihedral
-  // angle of 37 degrees; ring sizes vary with the sampling, so RS is floored at its mean.
-  double mean_relative_size = 0;
-  std::size_t with_ring = 0;
-  for(std::size_t v = 0; v < n; ++v)
-    if(factors.has_ring[v])
-    {
-      mean_relative_size += factors.relative_size[v];
-      ++with_ring;
-    }
-  if(with_ring > 0)
-    mean_relative_size /= double(with_ring);
-  normalize_min_max(factors.protrusion, factors.has_ring, 0.5, parallel);
-  normalize_min_max(factors.boundary_strength, factors.has_ring, 0.1, parallel);
-  normalize_min_max(factors.relative_size, factors.has_ring, mean_relative_size, parallel);
-
-  const Part_weights w = settings.part_weights();
-  std::vector<double> saliency(n);
-  for_each_block(n, parallel, [&](std::size_t first, std::size_t last) {
-    for(std::size_t v = first; v < last; ++v)
-      saliency[v] = std::clamp(w.protrusion * factors.protrusion[v] + w.boundary * factors.boundary_strength[v] +
-                                   w.part_size * factors.relative_size[v],
-                               0.0, 1.0);
-  });
-  return saliency;
-}
+// Computes the normalised factors and the saliency of every vertex, indexed as in `mesh`,
+// on TBB's threads if `parallel` (and TBB is linked): the same values as sequentially.
+CGAL_MESH_SALIENCY_CORE_INLINE
+std::vector<double> compute_vertex_saliency(const Mesh_arrays& mesh, const Saliency_settings& settings,
+                                            Vertex_factors& factors, bool parallel = false);
 
 } // namespace internal
 } // namespace Mesh_saliency

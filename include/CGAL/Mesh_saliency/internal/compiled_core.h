@@ -1,0 +1,31 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_COMPILED_CORE_H
+#define CGAL_MESH_SALIENCY_INTERNAL_COMPILED_CORE_H
+
+// The pipeline's core, the functions on Mesh_arrays that are not templates (the vertex saliency
+// and the segmentation), is header-only, as the rest of the package: its entry points are
+// inline functions, defined in the _impl.h files that the public headers include.
+//
+// A program made of several files can compile the core once instead of in every file that
+// segments (the package's own programs do: cmake/Mesh_saliency_core.cpp). Every one of its
+// files then defines CGAL_MESH_SALIENCY_COMPILED_CORE, and sees the entry points' declarations
+// only; one of them also defines CGAL_MESH_SALIENCY_CORE_SOURCE, and holds their definitions
+// (not inline). This is CGAL's former CGAL_HEADER_ONLY / CGAL_INLINE_FUNCTION pattern.
+#ifdef CGAL_MESH_SALIENCY_COMPILED_CORE
+#  define CGAL_MESH_SALIENCY_CORE_INLINE
+#  ifdef CGAL_MESH_SALIENCY_CORE_SOURCE
+#    define CGAL_MESH_SALIENCY_CORE_DEFINED 1
+#  else
+#    define CGAL_MESH_SALIENCY_CORE_DEFINED 0
+#  endif
+#else
+#  define CGAL_MESH_SALIENCY_CORE_INLINE inline
+#  define CGAL_MESH_SALIENCY_CORE_DEFINED 1
+#endif
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_COMPILED_CORE_H

@@ -1,0 +1,277 @@
+// Copyright (c) 2026 The Mesh_saliency authors.
+// This file is part of the Mesh_saliency package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s): The Mesh_saliency authors
+
+#ifndef CGAL_MESH_SALIENCY_INTERNAL_SEGMENTATION_STEPS_H
+#define CGAL_MESH_SALIENCY_INTERNAL_SEGMENTATION_STEPS_H
+
+// The steps of the segmentation that segmentation_impl.h puts together: the part cutter
+// (region growing, then the boundary's minimum cut), the sub-parts, the split to a target count.
+
+#include <CGAL/Mesh_saliency/internal/boundary_graph_cut.h>
+#include <CGAL/Mesh_saliency/internal/dual_graph.h>
+#include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+#include <CGAL/Mesh_saliency/internal/part_saliency.h>
+#include <CGAL/Mesh_saliency/internal/region_growing.h>
+#include <CGAL/Mesh_saliency/internal/salient_features.h>
+#include <CGAL/Mesh_saliency/internal/segment_table.h>
+#include <CGAL/Mesh_saliency/internal/segmentation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_saliency {
+namespace internal {
+
+// Face rings spanning `width` times the square root of the surface area, in mean edge
+// lengths: the same room for the minimum cut on a coarse and on a fine sampling of a shape,
+// 0.13 sqrt(faces) rings on a mesh of near-equilateral triangles (13 at 10,000 faces). At
+// least 8, so that the cut can still straighten a jagged boundary on a coarse mesh (below
+// about 4,000 faces).
+inline unsigned automatic_fuzzy_region_depth(const Mesh_arrays& mesh, double width)
+{
+  return unsigned(std::clamp(rings_spanning(mesh, width), 8.0, 1e6));
+}
+
+inline double area_of(const Mesh_arrays& mesh, const std::vector<Index>& faces)
+{
+  double sum = 0;
+  for(Index f : faces) sum += mesh.face_areas[f];
+  return sum;
+}
+
+// Whether vertex v has faces and all of them are `member`s: a seed inside a region.
+template <class Member>
+bool all_faces_around(const Mesh_arrays& mesh, Index v, const Member& member)
+{
+  for(std::size_t j = mesh.vertex_faces.begin(v); j < mesh.vertex_faces.end(v); ++j)
+    if(!member(mesh.vertex_faces.items[j])) return false;
+  return mesh.vertex_faces.size(v) > 0;
+}
+
+// Sets flag[v] for every vertex of the faces: those vertices seed no more.
+inline void flag_vertices(const Mesh_arrays& mesh, const std::vector<Index>& faces, std::vector<char>& flag)
+{
+  for(Index f : faces)
+    for(Index v : mesh.face_vertices[f]) flag[v] = 1;
+}
+
+// The two steps of one iteration of the segmentation, on the faces that `available` allows:
+// saliency-optimised region growing from a seed vertex, then the minimum cut of the grown
+// part's boundary. A fuzzy region deeper than `maximum_band_depth` rings is not cut at once
+// (the max flow grows faster than the band): the cut runs on bands of that depth, each
+// centred on the previous cut, as many times as it takes to cover the full depth, or until
+// the boundary stays put.
+class Part_cutter
+{
+public:
+  Part_cutter(const Mesh_arrays& mesh, const Dual_graph& graph, const Segmentation_settings& settings,
+              Segmentation_timings& time)
+    : mesh_(mesh), graph_(graph), time_(time), workspace_(mesh.number_of_faces),
+      relative_areas_(relative_effective_areas(mesh, settings.effective_area_weight)),
+      part_(mesh, relative_areas_, settings.saliency.part_weights()), in_part_(mesh.number_of_faces, 0)
+  {
+    const unsigned full_depth = settings.fuzzy_region_depth > 0
+                                    ? settings.fuzzy_region_depth
+                                    : automatic_fuzzy_region_depth(mesh, settings.fuzzy_region_width);
+    cut_.fuzzy_region_depth = (std::min)(full_depth, settings.maximum_band_depth);
+    band_passes_ = (full_depth + cut_.fuzzy_region_depth - 1) / cut_.fuzzy_region_depth;
+  }
+
+  Face_workspace& workspace() { return workspace_; }
+
+  template <class Available>
+  std::vector<Index> grow(Index seed, const Available& available, const Growth_settings& growth)
+  {
+    Phase_clock clock(time_.region_growing);
+    std::vector<Index> grown = grow_region(mesh_, graph_, workspace_, part_, seed, available, growth);
+    part_.clear(grown);
+    return grown;
+  }
+
+  // `inner_depth`: see Graph_cut_settings::inner_terminal_fraction.
+  template <class Available>
+  std::vector<Index> smooth(const std::vector<Index>& grown, const Available& available, double inner_depth = 1.0)
+  {
+    Phase_clock clock(time_.boundary_smoothing);
+    cut_.inner_terminal_fraction = inner_depth;
+    for(Index f : grown) in_part_[f] = 1;
+    std::vector<Index> smoothed = smooth_part_boundary(mesh_, graph_, workspace_, grown, in_part_, available, cut_);
+    for(unsigned pass = 1; pass < band_passes_ && !smoothed.empty(); ++pass)
+    {
+      std::vector<Index> moved = smooth_part_boundary(mesh_, graph_, workspace_, smoothed, in_part_, available, cut_);
+      const bool stayed = moved.size() == smoothed.size();
+      smoothed.swap(moved);
+      if(stayed)
+        break;
+    }
+    for(Index f : smoothed) in_part_[f] = 0;
+    return smoothed;
+  }
+
+private:
+  const Mesh_arrays& mesh_;
+  const Dual_graph& graph_;
+  Segmentation_timings& time_;
+  Face_workspace workspace_;
+  std::vector<double> relative_areas_;
+  Part_saliency_state part_;
+  std::vector<char> in_part_;
+  Graph_cut_settings cut_;
+  unsigned band_passes_ = 1;
+};
+
+// Sub-parts (MINIMA_RULE). A part of the main loop is at least PR_min of the surface, and its
+// growth runs past the smaller protrusions on its way (a table's legs, a fish's fins), which
+// the merging cannot bring back. So every segment is searched again: from each feature inside
+// it, most salient first, a region grows within the segment (taking every face it reaches up
+// to `sub_part_growth_size` times PR_min, then as in the main loop) and its boundary is cut.
+// A sub-part is thinner than the fuzzy region, so the cut's inside terminals are not its
+// deepest ring (a few faces, which the shortest cut would circle) but every face deeper than
+// `sub_part_inner_depth` of its depth. A result between the sliver size and
+// `sub_part_fraction` of the segment's remaining area becomes a segment of its own; the
+// merging then keeps it only where a concave crease or a short boundary sets it apart. A
+// feature that the growth reached, or a vertex of a new segment, seeds no more.
+// (Measured on the development split, 1 - RI without a target / by model: 0.130 / 0.131
+// without sub-parts; 0.117 / 0.114 with them and the deepest ring as terminal; 0.114 / 0.110
+// with half the depth. The fraction and the growth size have a plateau at 0.25-0.35 and
+// 0.4-0.6 of PR_min.)
+inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& saliency,
+                          const std::vector<Index>& features, const Segmentation_settings& settings,
+                          double sliver_area, Part_cutter& cutter, Segment_table& segments,
+                          const std::vector<Index>& segment_of)
+{
+  if(!(settings.sub_part_fraction > 0))
+    return;
+  Growth_settings growth;
+  growth.minimum_part_size = settings.sub_part_growth_size * settings.minimum_part_size;
+  std::vector<Index> seeds = features;
+  std::stable_sort(seeds.begin(), seeds.end(), [&](Index u, Index v) { return saliency[u] > saliency[v]; });
+  std::vector<char> tried(mesh.number_of_vertices, 0);
+  const std::size_t existing = segments.size();
+  for(std::size_t s = 0; s < existing; ++s)
+  {
+    const auto in_segment = [&](Index f) { return segment_of[f] == Index(s); };
+    bool split = false;
+    for(Index seed : seeds)
+    {
+      if(tried[seed] || !all_faces_around(mesh, seed, in_segment))
+        continue;
+      tried[seed] = 1;
+      const double largest = settings.sub_part_fraction * segments.area(s);
+      growth.maximum_area = largest;
+      const std::vector<Index> grown = cutter.grow(seed, in_segment, growth);
+      if(grown.empty() || area_of(mesh, grown) > largest)
+      {
+        flag_vertices(mesh, grown, tried);
+        continue;
+      }
+      std::vector<Index> smoothed = cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
+      const double area = area_of(mesh, smoothed);
+      if(smoothed.empty() || area > largest || area < sliver_area)
+      {
+        flag_vertices(mesh, grown, tried);
+        continue;
+      }
+      flag_vertices(mesh, smoothed, tried);
+      segments.split_off(s, std::move(smoothed));
+      split = true;
+    }
+    if(split)
+      segments.prune(s);
+  }
+}
+
+// With a target count above the number of segments the pipeline found, pieces are cut from
+// the largest segments until there are as many: from the most salient inner vertex not tried
+// yet, a region takes every face it reaches up to the sliver size (at most a third of the
+// segment), and the minimum cut smooths its boundary. A small piece at a salient tip costs the
+// least agreement with a segmentation that has one segment fewer (measured on the development
+// split, out of fold, 1 - RI by model: 0.1143 with sliver-sized pieces, 0.1146 with 1 % of
+// the area, 0.1155 with PR_min / 2; halving a segment costs the most). Where no vertex gives a piece,
+// the region grown as it is, or else half the segment, or else one face, is taken: fewer
+// segments than asked are left only when every segment is one face.
+inline void split_to_count(const Mesh_arrays& mesh, const Dual_graph& graph, const std::vector<double>& saliency,
+                           const Segmentation_settings& settings, std::size_t count, Part_cutter& cutter,
+                           Segment_table& segments, const std::vector<Index>& segment_of)
+{
+  std::size_t alive = segments.number_alive();
+  if(alive >= count)
+    return;
+  // the largest segments first: a heap of (area, id), entries dropped when stale
+  std::vector<std::pair<double, std::size_t>> heap;
+  auto push = [&](std::size_t t) {
+    if(segments.faces(t).size() > 1)
+    {
+      heap.emplace_back(segments.area(t), t);
+      std::push_heap(heap.begin(), heap.end());
+    }
+  };
+  for(std::size_t t = 0; t < segments.size(); ++t) push(t);
+  std::vector<char> tried(mesh.number_of_vertices, 0);
+  constexpr int tries_per_cut = 8;
+  while(alive < count && !heap.empty())
+  {
+    std::pop_heap(heap.begin(), heap.end());
+    const double area = heap.back().first; // not a structured binding: lambdas capture s (C++17)
+    const std::size_t s = heap.back().second;
+    heap.pop_back();
+    if(area != segments.area(s) || segments.faces(s).size() < 2)
+      continue; // stale
+    const auto in_segment = [&](Index f) { return segment_of[f] == Index(s); };
+    const std::size_t size = segments.faces(s).size();
+    std::vector<Index> seeds;
+    for(Index f : segments.faces(s))
+      for(Index v : mesh.face_vertices[f])
+        if(!tried[v] && all_faces_around(mesh, v, in_segment)) { tried[v] = 1; seeds.push_back(v); }
+    for(Index v : seeds) tried[v] = 0;
+    std::stable_sort(seeds.begin(), seeds.end(), [&](Index u, Index v) { return saliency[u] > saliency[v]; });
+    if(seeds.size() > std::size_t(tries_per_cut)) seeds.resize(tries_per_cut);
+    Growth_settings growth;
+    growth.minimum_part_size = 1.0;
+    growth.maximum_area = (std::min)(segments.area(s) / 3.0, settings.sliver_fraction * mesh.total_area);
+    std::vector<Index> piece, fallback;
+    for(Index seed : seeds)
+    {
+      tried[seed] = 1;
+      const std::vector<Index> grown = cutter.grow(seed, in_segment, growth);
+      if(grown.empty() || grown.size() >= size)
+        continue;
+      if(fallback.empty()) fallback = grown;
+      piece = cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
+      if(!piece.empty() && piece.size() < size)
+        break;
+      piece.clear();
+    }
+    if(piece.empty()) piece = fallback;
+    if(piece.empty())
+    {
+      Growth_settings half;
+      half.minimum_part_size = 1.0; // every face it reaches, up to half the segment
+      half.maximum_area = 0.5 * segments.area(s);
+      piece = cutter.grow(mesh.face_vertices[segments.faces(s).front()][0], in_segment, half);
+      if(piece.empty() || piece.size() >= size)
+        piece.assign(1, segments.faces(s).front()); // a few faces without an inner vertex
+    }
+    const std::size_t cut = segments.split_off(s, std::move(piece));
+    segments.prune(s);
+    std::vector<std::size_t> changed = segments.split_disconnected(s, graph, cutter.workspace()); // the rest may be in pieces
+    changed.push_back(s);
+    changed.push_back(cut);
+    alive += changed.size() - 1;
+    for(std::size_t t : changed) push(t);
+  }
+}
+
+} // namespace internal
+} // namespace Mesh_saliency
+} // namespace CGAL
+
+#endif // CGAL_MESH_SALIENCY_INTERNAL_SEGMENTATION_STEPS_H
