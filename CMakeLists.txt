@@ -13,16 +13,16 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/Mesh_saliency_common.cmake")
 if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   enable_testing()
 endif()
-# The tests first: their program is the longest to compile, and make starts the programs in
-# this order, so that it does not end alone on one core.
+# make starts the programs in this order: the longest to compile first (the tests', then the
+# benchmark programs), the short examples last, so that the build does not end on one core.
 if(MESH_SALIENCY_BUILD_TESTS)
   add_subdirectory(test/Mesh_saliency)
 endif()
-if(MESH_SALIENCY_BUILD_EXAMPLES)
-  add_subdirectory(examples/Mesh_saliency)
-endif()
 if(MESH_SALIENCY_BUILD_BENCHMARK)
   add_subdirectory(benchmark/Mesh_saliency)
+endif()
+if(MESH_SALIENCY_BUILD_EXAMPLES)
+  add_subdirectory(examples/Mesh_saliency)
 endif()
 if(MESH_SALIENCY_BUILD_DOC)
   add_subdirectory(doc/Mesh_saliency)
@@ -55,7 +55,9 @@ if(MESH_SALIENCY_BUILD_TESTS AND NOT MESH_SALIENCY_SANITIZE)
                    "-DPREFIX=${CMAKE_BINARY_DIR}/install_test" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}/test/install"
                    "-DCGAL_DIR=${CGAL_DIR}" "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
                    -P "${PROJECT_SOURCE_DIR}/test/install/run_install_test.cmake")
-  set_tests_properties(install_find_package PROPERTIES
+  # COST: started first by ctest -j, as the longest test (it compiles a program without the
+  # precompiled header), while the others run beside it.
+  set_tests_properties(install_find_package PROPERTIES COST 1000
                        PASS_REGULAR_EXPRESSION "Mesh_saliency: TBB (found|not found).*Polyhedron_3: [0-9]+ vertices, [0-9]+ segments"
                        FAIL_REGULAR_EXPRESSION "FAILED: |failed \\(|CMake Error")
 endif()

@@ -61,26 +61,28 @@ endif()
 # GCC checks it matches each program's flags (-Winvalid-pch, an error with
 # MESH_SALIENCY_WERROR). Measured on test_segmentation.cpp: 50 s of CPU instead of 68; the
 # header itself takes about 50 s, once. Off: each program parses the headers it includes, and
-# nothing else (how to check that a program includes what it uses).
+# nothing else (how to check that a program includes what it uses), and the package is
+# header-only in them, as in users' programs.
 # The order matters: CGAL's readers behave differently on a Polyhedron_3 whether its header
 # comes before Surface_mesh.h (whose I/O declares the generic BGL readers) or after;
 # test_robustness (non_manifold_off_files) pins the behaviour of test/Mesh_saliency/test_meshes.h's
 # order, Polyhedron_3 first.
-# With it, the function templates most programs instantiate alike (reading a mesh file) are
-# instantiated once too: cmake/Mesh_saliency_instances.h, part of the header, declares them
-# extern; the owner's source, cmake/Mesh_saliency_instances.cpp, instantiates them and is linked
-# into every program. That source includes its headers itself rather than the precompiled one,
-# so that it compiles beside the header instead of after it (every program waits for both).
+# With it, what every program would compile again is compiled once, in the header's owner, and
+# linked into every program:
+# - the pipeline's core (the vertex saliency and the segmentation on Mesh_arrays, not
+#   templates): cmake/Mesh_saliency_core.cpp, the precompiled header's user in its owner; the
+#   programs define CGAL_MESH_SALIENCY_COMPILED_CORE and see only its declarations
+#   (CGAL/Mesh_saliency/internal/compiled_core.h). It took 5 to 10 s of each program's -O3.
+# - the function templates most programs instantiate alike (reading a mesh file):
+#   cmake/Mesh_saliency_instances.h, part of the header, declares them extern;
+#   cmake/Mesh_saliency_instances.cpp instantiates them. It includes its headers itself rather
+#   than the precompiled one, so that it compiles beside the header instead of after it (every
+#   program waits for both).
 option(MESH_SALIENCY_PRECOMPILED_HEADERS
-       "Compile the headers shared by the programs, and the templates they instantiate alike, once" ON)
+       "Compile the headers shared by the programs, the pipeline's core and the templates they instantiate alike, once" ON)
 if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
-  # CMake makes the header for the sources of its owner that use it: an empty one.
-  set(_pch_source "${CMAKE_BINARY_DIR}/mesh_saliency_pch.cpp")
-  if(NOT EXISTS "${_pch_source}")
-    file(WRITE "${_pch_source}" "// The user of the programs' precompiled header in its owner (cmake/Mesh_saliency_common.cmake).\n")
-  endif()
-  add_library(mesh_saliency_pch OBJECT "${_pch_source}" "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp"
-                                       "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_core.cpp")
+  add_library(mesh_saliency_pch OBJECT "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_core.cpp"
+                                       "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp")
   target_link_libraries(mesh_saliency_pch PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
   target_compile_definitions(mesh_saliency_pch PUBLIC CGAL_MESH_SALIENCY_COMPILED_CORE)
   target_compile_options(mesh_saliency_pch PRIVATE -Winvalid-pch)
@@ -102,9 +104,10 @@ if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
     <CGAL/Mesh_saliency/shapes.h>
     <CGAL/Mesh_saliency/color.h>
     "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.h")
-  set_source_files_properties("${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp"
-                              "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_core.cpp" PROPERTIES
-                              SKIP_PRECOMPILE_HEADERS ON)
+  # Reading is not what the programs measure, and -O3 cost a fifth of this file's compile time.
+  set_source_files_properties("${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp" PROPERTIES
+                              SKIP_PRECOMPILE_HEADERS ON
+                              COMPILE_OPTIONS "$<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O1>")
 endif()
 
 # mesh_saliency_program(<name> <source>...): an executable of this project.

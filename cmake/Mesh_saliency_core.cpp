@@ -7,7 +7,8 @@
 // The pipeline's core, compiled once and linked into every program of this project, which all
 // define CGAL_MESH_SALIENCY_COMPILED_CORE (cmake/Mesh_saliency_common.cmake; see
 // CGAL/Mesh_saliency/internal/compiled_core.h). Users' programs do not need it: without the
-// macro, the headers define the core inline.
+// macro, the headers define the core inline. The precompiled header comes first (it holds the
+// declarations); the definitions are those of the _impl.h files, included here.
 #define CGAL_MESH_SALIENCY_CORE_SOURCE
 #include <CGAL/Mesh_saliency/internal/segmentation_impl.h>
 #include <CGAL/Mesh_saliency/internal/vertex_saliency_impl.h>

@@ -1,7 +1,16 @@
-# psb_benchmark: the Princeton Segmentation Benchmark driver (see benchmark/README.md).
+# The programs, the longest to compile first (make starts them in this order):
+# psb_benchmark, the Princeton Segmentation Benchmark driver (see benchmark/README.md);
+# pipeline_scaling, the scaling of the whole pipeline, time and memory per face, and
+# vertex_saliency_speed, the speed of the vertex saliency (see benchmark/README.md; CI runs
+# both once on small meshes); saliency_tuning, how the saliency defaults were measured (needs
+# a benchmark data folder; not run by CTest); make_test_model, a generated model for the tests.
 mesh_saliency_program(psb_benchmark psb_benchmark.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(psb_benchmark PRIVATE Threads::Threads)
+mesh_saliency_program(pipeline_scaling pipeline_scaling.cpp)
+mesh_saliency_program(vertex_saliency_speed vertex_saliency_speed.cpp)
+mesh_saliency_program(saliency_tuning saliency_tuning.cpp)
+mesh_saliency_program(make_test_model make_test_model.cpp)
 
 # Smoke test, no benchmark data needed: segment a generated tetrahedron with
 # every available cheap method, then evaluate the result against itself.
@@ -60,7 +69,6 @@ endif()
 # faces, far too large for one second. Each model and method runs in a child process of its
 # own; the child of model 2 is stopped, its rows say timeout and the limit, it is counted with
 # the problems, the run goes on and exits with 0.
-mesh_saliency_program(make_test_model make_test_model.cpp)
 if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   set(_psb_timeout "${CMAKE_CURRENT_BINARY_DIR}/psb_timeout")
   file(REMOVE_RECURSE "${_psb_timeout}")
@@ -93,16 +101,8 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
     PASS_REGULAR_EXPRESSION "## Choice per fold\n.*\n\\| 0 +\\| +(defaults|sub_part_fraction=0) .*## Out of fold\n.*\\| saliency +\\| +2 \\|.*\\| people \\(human\\) +\\| +1 \\|.*Problems: 8\\.")
 endif()
 
-# Speed of the vertex saliency (see benchmark/README.md); CI runs it once on small meshes.
-mesh_saliency_program(vertex_saliency_speed vertex_saliency_speed.cpp)
+# The speed programs, once on small meshes.
 add_test(NAME vertex_saliency_speed_smoke COMMAND vertex_saliency_speed --max-level 5)
-
-# How the saliency defaults were measured (needs a benchmark data folder; not run by CTest).
-mesh_saliency_program(saliency_tuning saliency_tuning.cpp)
-
-# Scaling of the whole pipeline, time and memory per face (see benchmark/README.md); CI runs
-# it once on small meshes.
-mesh_saliency_program(pipeline_scaling pipeline_scaling.cpp)
 add_test(NAME pipeline_scaling_smoke COMMAND pipeline_scaling --levels 3-4)
 set_tests_properties(pipeline_scaling_smoke PROPERTIES
   PASS_REGULAR_EXPRESSION "scaling exponents, surface_mesh .*\n  total +-?[0-9]+\\.[0-9][0-9] +-?[0-9]+\\.[0-9][0-9]\n.*peak memory, surface_mesh: .*scaling exponents, polyhedron .*\n  total +-?[0-9]+\\.[0-9][0-9] +-?[0-9]+\\.[0-9][0-9]\n.*peak memory, polyhedron: at most [0-9]+ B/face")

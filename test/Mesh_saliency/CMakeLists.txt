@@ -51,7 +51,7 @@ endif()
 # __OPTIMIZE__, as -O3 does). The examples and the benchmark programs keep the configuration's.
 option(MESH_SALIENCY_TESTS_AT_O1 "Compile the test suites at -O1 in Release and RelWithDebInfo" ON)
 if(MESH_SALIENCY_TESTS_AT_O1)
-  target_compile_options(test_mesh_saliency PRIVATE $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O1>)
+  target_compile_options(test_mesh_saliency PRIVATE $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-Og -Wno-maybe-uninitialized>)
 endif()
 foreach(suite IN LISTS MESH_SALIENCY_TEST_SUITES)
   add_test(NAME ${suite} COMMAND test_mesh_saliency --run_test=${suite} --log_level=test_suite)
