@@ -61,11 +61,13 @@ echo "registered $(echo $names | wc -w) named parameters in $interface"
 
 # Examples and tests, each folder configured on its own as CGAL's testsuite does; CGAL from the
 # tree (its headers, then the package's: CGALConfig.cmake of a release does not know the package).
+# Header-only, as CGAL builds its packages: no precompiled header, no compiled core
+# (cmake/Mesh_saliency_common.cmake), so that CI also builds every example and test that way.
 for part in examples test; do
   dir=$root/build-$part
-  echo "+ cmake -S $pkg/$part/Mesh_saliency -B $dir -DCGAL_DIR=$cgal/lib/cmake/CGAL -DMESH_SALIENCY_WERROR=ON"
+  echo "+ cmake -S $pkg/$part/Mesh_saliency -B $dir -DCGAL_DIR=$cgal/lib/cmake/CGAL -DMESH_SALIENCY_WERROR=ON -DMESH_SALIENCY_PRECOMPILED_HEADERS=OFF"
   cmake -S "$pkg/$part/Mesh_saliency" -B "$dir" -DCMAKE_BUILD_TYPE=Release \
-    -DCGAL_DIR="$cgal/lib/cmake/CGAL" -DMESH_SALIENCY_WERROR=ON >/dev/null
+    -DCGAL_DIR="$cgal/lib/cmake/CGAL" -DMESH_SALIENCY_WERROR=ON -DMESH_SALIENCY_PRECOMPILED_HEADERS=OFF >/dev/null
   echo "+ cmake --build $dir -j2"
   cmake --build "$dir" -j2
   echo "+ ctest --test-dir $dir -j2 --output-on-failure"

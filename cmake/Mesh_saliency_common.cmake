@@ -110,11 +110,14 @@ if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
                               COMPILE_OPTIONS "$<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O1>")
 endif()
 
-# mesh_saliency_program(<name> <source>...): an executable of this project.
+# mesh_saliency_program(<name> [STANDALONE] <source>...): an executable of this project.
+# STANDALONE: without the precompiled header and the objects compiled once, for a program that
+# uses neither the pipeline nor the mesh readers; it then compiles while they do.
 function(mesh_saliency_program name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 _program "STANDALONE" "" "")
+  add_executable(${name} ${_program_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
-  if(TARGET mesh_saliency_pch)
+  if(TARGET mesh_saliency_pch AND NOT _program_STANDALONE)
     target_compile_options(${name} PRIVATE -Winvalid-pch)
     target_precompile_headers(${name} REUSE_FROM mesh_saliency_pch)
     target_link_libraries(${name} PRIVATE mesh_saliency_pch)
