@@ -72,7 +72,8 @@ endif()
 # - the pipeline's core (the vertex saliency and the segmentation on Mesh_arrays, not
 #   templates): cmake/Mesh_saliency_core.cpp, the precompiled header's user in its owner; the
 #   programs define CGAL_MESH_SALIENCY_COMPILED_CORE and see only its declarations
-#   (CGAL/Mesh_saliency/internal/compiled_core.h). It took 5 to 10 s of each program's -O3.
+#   (CGAL/Mesh_saliency/internal/compiled_core.h). It took about 5 s of each program's compile
+#   (10 s of the tests').
 # - the function templates most programs instantiate alike (reading a mesh file):
 #   cmake/Mesh_saliency_instances.h, part of the header, declares them extern;
 #   cmake/Mesh_saliency_instances.cpp instantiates them. It includes its headers itself rather

@@ -45,13 +45,17 @@ if(MESH_SALIENCY_TEST_UNITS GREATER 0)
   # namespace for a header's, which every includer would get a copy of; here each is included once.
   target_compile_options(test_mesh_saliency PRIVATE -Wno-subobject-linkage)
 endif()
-# Optimised at -O1 in the optimised configurations: most of the program's compile time went
+# Optimised at -Og in the optimised configurations: most of the program's compile time went
 # to -O3's optimisations (82% of it, measured with -ftime-report), which the suites, a few
-# seconds of run time, do not need; -O1 keeps the precompiled header valid (it defines
-# __OPTIMIZE__, as -O3 does). The examples and the benchmark programs keep the configuration's.
-option(MESH_SALIENCY_TESTS_AT_O1 "Compile the test suites at -O1 in Release and RelWithDebInfo" ON)
-if(MESH_SALIENCY_TESTS_AT_O1)
-  target_compile_options(test_mesh_saliency PRIVATE $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-Og -Wno-maybe-uninitialized>)
+# seconds of run time, do not need. -Og compiles it in 41 s where -O1 took 56 s, and the suites
+# run in 4.9 s (-O1: 5.6 s); like -O1 it keeps the precompiled header valid (it defines
+# __OPTIMIZE__, as -O3 does), unlike -O0, with which the suites ran 7 times slower. Its
+# -Wmaybe-uninitialized warns of CGAL's own property maps (property_map.h), so it is off. The
+# examples and the benchmark programs keep the configuration's flags.
+option(MESH_SALIENCY_TESTS_AT_OG "Compile the test suites at -Og in Release and RelWithDebInfo" ON)
+if(MESH_SALIENCY_TESTS_AT_OG)
+  target_compile_options(test_mesh_saliency PRIVATE
+                         $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-Og -Wno-maybe-uninitialized>)
 endif()
 foreach(suite IN LISTS MESH_SALIENCY_TEST_SUITES)
   add_test(NAME ${suite} COMMAND test_mesh_saliency --run_test=${suite} --log_level=test_suite)
