@@ -3,7 +3,7 @@
 // that both mesh types give the same segmentation of the same mesh, that the parallel
 // saliency equals the sequential one, and that TBB is used exactly when the package config
 // said so.
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -16,7 +16,10 @@
 #include <iostream>
 #include <vector>
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// A kernel other than the Epick of the package's own tests and examples: the package is generic
+// over the kernel, and Simple_cartesian's header parses in about half of Epick's time (this test
+// compiles without a precompiled header, and was most of the test suite's time).
+using Kernel = CGAL::Simple_cartesian<double>;
 using Surface_mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using Polyhedron = CGAL::Polyhedron_3<Kernel>;
 namespace ms = CGAL::Mesh_saliency;
