@@ -9,10 +9,9 @@
 // CGAL/Mesh_saliency/internal/compiled_core.h). Users' programs do not need it: without the
 // macro, the headers define the core inline. The precompiled header comes first (it holds the
 // declarations); the definitions are those of the _impl.h files, included here.
-#define CGAL_MESH_SALIENCY_CORE_SOURCE
-#include <CGAL/Mesh_saliency/internal/segmentation_impl.h>
-#include <CGAL/Mesh_saliency/internal/vertex_saliency_impl.h>
-
 #ifndef CGAL_MESH_SALIENCY_COMPILED_CORE
 #  error "compile this file with CGAL_MESH_SALIENCY_COMPILED_CORE defined, as the programs it is linked into"
 #endif
+
+#include <CGAL/Mesh_saliency/internal/segmentation_impl.h>
+#include <CGAL/Mesh_saliency/internal/vertex_saliency_impl.h>

@@ -166,7 +166,7 @@ std::pair<double, double> vertex_saliency_values(const TriangleMesh& tm, VertexS
 } // namespace Mesh_saliency
 } // namespace CGAL
 
-#if CGAL_MESH_SALIENCY_CORE_DEFINED
+#ifndef CGAL_MESH_SALIENCY_COMPILED_CORE // else compiled apart (internal/compiled_core.h)
 #  include <CGAL/Mesh_saliency/internal/vertex_saliency_impl.h>
 #endif
 

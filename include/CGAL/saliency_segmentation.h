@@ -350,7 +350,7 @@ Segmentation_hierarchy segmentation_hierarchy_via_saliency_values(
 } // namespace Mesh_saliency
 } // namespace CGAL
 
-#if CGAL_MESH_SALIENCY_CORE_DEFINED
+#ifndef CGAL_MESH_SALIENCY_COMPILED_CORE // else compiled apart (internal/compiled_core.h)
 #  include <CGAL/Mesh_saliency/internal/segmentation_impl.h>
 #endif
 

@@ -14,18 +14,12 @@
 // A program made of several files can compile the core once instead of in every file that
 // segments (the package's own programs do: cmake/Mesh_saliency_core.cpp). Every one of its
 // files then defines CGAL_MESH_SALIENCY_COMPILED_CORE, and sees the entry points' declarations
-// only; one of them also defines CGAL_MESH_SALIENCY_CORE_SOURCE, and holds their definitions
-// (not inline). This is CGAL's former CGAL_HEADER_ONLY / CGAL_INLINE_FUNCTION pattern.
+// only; one of them includes the _impl.h files, and holds their definitions (not inline). This
+// is CGAL's former CGAL_HEADER_ONLY / CGAL_INLINE_FUNCTION pattern.
 #ifdef CGAL_MESH_SALIENCY_COMPILED_CORE
 #  define CGAL_MESH_SALIENCY_CORE_INLINE
-#  ifdef CGAL_MESH_SALIENCY_CORE_SOURCE
-#    define CGAL_MESH_SALIENCY_CORE_DEFINED 1
-#  else
-#    define CGAL_MESH_SALIENCY_CORE_DEFINED 0
-#  endif
 #else
 #  define CGAL_MESH_SALIENCY_CORE_INLINE inline
-#  define CGAL_MESH_SALIENCY_CORE_DEFINED 1
 #endif
 
 #endif // CGAL_MESH_SALIENCY_INTERNAL_COMPILED_CORE_H

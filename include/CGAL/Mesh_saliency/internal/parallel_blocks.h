@@ -10,9 +10,9 @@
 #include <CGAL/use.h>
 
 #include <cstddef>
-#include <functional>
 
 #ifdef CGAL_LINKED_WITH_TBB
+#  include <functional>
 #  include <tbb/blocked_range.h>
 #  include <tbb/enumerable_thread_specific.h>
 #  include <tbb/parallel_for.h>
