@@ -231,6 +231,38 @@ BOOST_AUTO_TEST_CASE(minima_rule_merges_segments_without_concave_boundary)
   BOOST_TEST(number_of_segments(merge_labelled_segments(limbed, part)) == 2u);
 }
 
+BOOST_AUTO_TEST_CASE(merging_weak_boundaries_only_stops_at_the_kept_ones)
+{
+  // the body of a limbed sphere cut in two halves across (no crease between them) and its limb
+  // (behind a concave crease): merging only the weak boundaries joins the halves and stops
+  // there, with two segments, where the full merging goes on to one
+  const Shape limbed = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.4, 1.0}});
+  const msi::Mesh_arrays arrays =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(limbed), CGAL::parameters::default_values(), "test");
+  auto label = [&](std::size_t f) -> std::size_t {
+    if(limbed.part_of_triangle[f] != 0) return 2;
+    return limbed.points[limbed.triangles[f][0]][0] > 0 ? 1 : 0;
+  };
+  std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+  msi::Segment_table table(arrays, segment_of);
+  std::vector<std::vector<msi::Index>> segments(3);
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f) segments[label(f)].push_back(msi::Index(f));
+  for(auto& segment : segments)
+  {
+    BOOST_TEST_REQUIRE(!segment.empty());
+    table.add(segment);
+  }
+  const msi::Segmentation_settings defaults;
+  BOOST_TEST(table.merge_weak_boundaries(defaults.crease_fraction * defaults.settled_crease_ratio, 16,
+                                         defaults.concavity_threshold, defaults.protrusion_ratio, true) == 2u);
+  BOOST_TEST(table.number_alive() == 2u);
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+    BOOST_TEST((segment_of[f] == segment_of[segments[2].front()]) == (label(f) == 2));
+  BOOST_TEST(table.merge_weak_boundaries(defaults.crease_fraction, 16, defaults.concavity_threshold,
+                                         defaults.protrusion_ratio) == 2u); // the automatic count
+  BOOST_TEST(table.number_alive() == 1u);
+}
+
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
 {
   // a capsule of radius 0.1 cut across its smooth cylinder: no concave edge on the cut, but an

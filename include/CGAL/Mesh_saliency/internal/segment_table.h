@@ -195,8 +195,10 @@ public:
   // is the shared boundary's, not the side's whole perimeter: a neck between two pieces
   // counts even where the pieces also border others (measured: the whole perimeter gives
   // 1 - RI 0.132-0.134 instead of 0.129 on the development split).
+  // With `weak_only`, the merging stops when no weak boundary is left (and returns the number
+  // of segments then).
   std::size_t merge_weak_boundaries(double threshold, std::size_t automatic_budget, double crease_factor,
-                                    double protrusion_ratio)
+                                    double protrusion_ratio, bool weak_only = false)
   {
     struct Boundary { double length = 0, concavity = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
@@ -233,7 +235,7 @@ public:
     {
       const std::size_t alive = number_alive();
       auto weakest = boundaries.end();
-      for(int round = 0; round < 2 && weakest == boundaries.end(); ++round)
+      for(int round = 0; round < (weak_only ? 1 : 2) && weakest == boundaries.end(); ++round)
       {
         if(round == 1 && automatic == 0 && alive <= automatic_budget)
           automatic = alive;
