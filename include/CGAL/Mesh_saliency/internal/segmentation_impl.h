@@ -140,9 +140,9 @@ void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<double>&
   // A boundary with hardly any crease, and not short for its smaller side, is no part boundary at
   // any level: it merges before the leaves are numbered, so that the levels finer than the
   // automatic one only bring back boundaries that nearly passed. A target above the segments
-  // left is reached by cut pieces instead (split_to_count). Out of fold on the development
-  // split, 1 - RI with the human counts: 0.1143 without this, 0.1106 at 0.75 (0.1111 at 0.5,
-  // 0.1110 at 1); the automatic level does not change.
+  // left is reached by cut pieces instead (split_to_count). On the development split's 190
+  // models, 1 - RI with the human counts: 0.1143 without this, 0.1106 at 0.75 (0.1111 at 0.5,
+  // 0.1110 at 1; out of fold 0.1113); the automatic level does not change.
   if(merge_by_concavity && settings.settled_crease_ratio > 0)
     segments.merge_weak_boundaries(settings.settled_crease_ratio * settings.crease_fraction,
                                    settings.maximum_number_of_segments, settings.concavity_threshold,
