@@ -43,6 +43,7 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "maximum_iteration_depth") s.maximum_iteration_depth = std::size_t(value);
     else if(name == "concavity_threshold") s.concavity_threshold = value;
     else if(name == "crease_fraction") s.crease_fraction = value;
+    else if(name == "short_boundary_score") s.short_boundary_score = value;
     else if(name == "settled_crease_ratio") s.settled_crease_ratio = value;
     else if(name == "protrusion_ratio") s.protrusion_ratio = value;
     else if(name == "sub_part_fraction") s.sub_part_fraction = value;

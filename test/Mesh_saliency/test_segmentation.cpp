@@ -208,7 +208,7 @@ std::vector<msi::Index> merge_labelled_segments(const Shape& shape, const std::f
   std::vector<std::pair<msi::Index, msi::Index>> merges;
   table.log_merges(&merges);
   hierarchy.automatic = table.merge_weak_boundaries(defaults.crease_fraction, 16, defaults.concavity_threshold,
-                                                    defaults.protrusion_ratio);
+                                                    defaults.protrusion_ratio, false, defaults.short_boundary_score);
   hierarchy.merges = merges;
   // the log ends with every boundary merged: one segment for a connected mesh
   BOOST_TEST(hierarchy.coarsest() == 1u);
@@ -261,6 +261,21 @@ BOOST_AUTO_TEST_CASE(merging_weak_boundaries_only_stops_at_the_kept_ones)
   BOOST_TEST(table.merge_weak_boundaries(defaults.crease_fraction, 16, defaults.concavity_threshold,
                                          defaults.protrusion_ratio) == 2u); // the automatic count
   BOOST_TEST(table.number_alive() == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(short_boundaries_are_strong_below_the_automatic_level)
+{
+  // A boundary of length 1 beside a smaller side of area a has the protrusion 4 pi a; with the
+  // ratio 7 it is short from a = 7 / (4 pi) on. Crease threshold 0.4, short score 2: a short
+  // boundary's strength is at least 0.8, a half-short one's at least 0.4.
+  const double full = 7.0 / (4.0 * CGAL_PI);
+  BOOST_TEST(msi::Segment_table::strength(0.1, full, 1.0, 0.4, 7.0, 2.0) == 0.8, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(msi::Segment_table::strength(0.1, 10 * full, 1.0, 0.4, 7.0, 2.0) == 0.8, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(msi::Segment_table::strength(0.1, full / 2, 1.0, 0.4, 7.0, 2.0) == 0.4, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(msi::Segment_table::strength(0.9, full, 1.0, 0.4, 7.0, 2.0) == 0.9); // creases count more
+  BOOST_TEST(msi::Segment_table::strength(0.1, full, 1.0, 0.4, 7.0, 0.0) == 0.1); // switched off
+  BOOST_TEST(msi::Segment_table::strength(0.1, full, 0.0, 0.4, 7.0, 2.0) == 0.1); // no length
+  BOOST_TEST(msi::Segment_table::strength(0.1, 0.0, 1.0, 0.4, 0.0, 2.0) == 0.8); // ratio 0: every boundary is short
 }
 
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)

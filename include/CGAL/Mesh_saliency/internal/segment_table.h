@@ -168,6 +168,18 @@ public:
     }
   }
 
+  // The strength of a boundary below the automatic level (see merge_weak_boundaries): its crease
+  // score, or for a short boundary at least `short_boundary_score` times the crease threshold.
+  static double strength(double score, double smaller_area, double length, double threshold, double protrusion_ratio,
+                         double short_boundary_score)
+  {
+    if(short_boundary_score <= 0 || !(length > 0))
+      return score;
+    const double protrusion = smaller_area * 4.0 * CGAL_PI / (length * length);
+    const double shortness = protrusion_ratio > 0 ? (std::min)(1.0, protrusion / protrusion_ratio) : 1.0;
+    return (std::max)(score, short_boundary_score * threshold * shortness);
+  }
+
   // Minima rule: two segments whose shared boundary does not run along a concave crease are
   // not two parts. The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds
   // inwards, 0 where it is convex; a crease edge is more than `crease_factor` times as
@@ -195,10 +207,16 @@ public:
   // is the shared boundary's, not the side's whole perimeter: a neck between two pieces
   // counts even where the pieces also border others (measured: the whole perimeter gives
   // 1 - RI 0.132-0.134 instead of 0.129 on the development split).
+  // Below the automatic level, a boundary kept for being short is as much a part boundary as one
+  // kept for its creases: its strength is at least `short_boundary_score` times the crease
+  // threshold, in proportion to its protrusion up to `protrusion_ratio`. (Measured on the
+  // development split's 190 models, 1 - RI with the human counts: 0.1106 with the crease score
+  // alone, 0.1081 with 2, in sample and out of fold; in sample 0.1098 with 1, 0.1092-0.1104 with
+  // 3-10; the automatic level changes on 3 models.)
   // With `weak_only`, the merging stops when no weak boundary is left (and returns the number
   // of segments then).
   std::size_t merge_weak_boundaries(double threshold, std::size_t automatic_budget, double crease_factor,
-                                    double protrusion_ratio, bool weak_only = false)
+                                    double protrusion_ratio, bool weak_only = false, double short_boundary_score = 0.0)
   {
     struct Boundary { double length = 0, concavity = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
@@ -251,7 +269,10 @@ public:
           if(round == 0 && short_boundary)
             continue;
           const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
-          const std::pair<double, double> key{round == 0 ? score : score * std::sqrt(smaller), smaller};
+          const std::pair<double, double> key{
+              round == 0 ? score : strength(score, smaller_area, length, threshold, protrusion_ratio, short_boundary_score) *
+                                       std::sqrt(smaller),
+              smaller};
           if(key < weakest_key) { weakest_key = key; weakest = it; }
         }
       }

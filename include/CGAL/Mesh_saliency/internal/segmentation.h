@@ -44,6 +44,7 @@ struct Segmentation_settings
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
   double concavity_threshold = 3.0; // MINIMA_RULE: a crease edge is this many times more concave than the mesh's mean
   double crease_fraction = 0.4;      // MINIMA_RULE: boundaries with less of their length on creases merge
+  double short_boundary_score = 2.0;  // MINIMA_RULE: below the automatic level, a short boundary counts as this times crease_fraction
   double settled_crease_ratio = 0.75; // MINIMA_RULE: boundaries below this times crease_fraction merge before the hierarchy's leaves
   double protrusion_ratio = 7.0;     // MINIMA_RULE: ... unless the smaller side is this many times the disk its boundary spans
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
@@ -76,6 +77,8 @@ struct Segmentation_settings
       fail("concavity_threshold must be finite and non-negative");
     if(!(crease_fraction >= 0 && crease_fraction <= 1))
       fail("crease_fraction must lie in [0, 1]");
+    if(!(short_boundary_score >= 0) || !std::isfinite(short_boundary_score))
+      fail("short_boundary_score must be finite and non-negative");
     if(!(settled_crease_ratio >= 0 && settled_crease_ratio <= 1))
       fail("settled_crease_ratio must lie in [0, 1]");
     if(!(protrusion_ratio >= 0)) // +infinity: no boundary is kept for its protrusion

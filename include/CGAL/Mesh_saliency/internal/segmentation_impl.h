@@ -157,7 +157,8 @@ void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<double>&
   for(std::size_t f = 0; f < n; ++f) hierarchy.leaf_of[f] = leaf[segment_of[f]];
   if(merge_by_concavity)
     hierarchy.automatic = segments.merge_weak_boundaries(settings.crease_fraction, settings.maximum_number_of_segments,
-                                                         settings.concavity_threshold, settings.protrusion_ratio);
+                                                         settings.concavity_threshold, settings.protrusion_ratio, false,
+                                                         settings.short_boundary_score);
   else
   {
     // the paper's pipeline: the smallest segments join a neighbour while there are more than the budget
