@@ -123,8 +123,10 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   merged, lowest crease fraction first (the minima rule: parts meet at concave creases), unless the
   boundary is short for the smaller segment (its area at least 7 times \f$\ell^2/4\pi\f$, \f$\ell\f$
   the boundary's length: a protruding limb). While there are still more segments than the budget
-  or the target, any boundary is merged, the least crease fraction times the square root of the
-  smaller segment's relative area first. These merges, continued down to one segment, are the
+  or the target, any boundary is merged, the least strength times the square root of the
+  smaller segment's relative area first; a boundary's strength is its crease fraction, or for a
+  short boundary at least twice `crease_fraction` (in proportion to its protrusion), so that a
+  limb set apart by a short boundary outlasts small creased pieces. These merges, continued down to one segment, are the
   merge hierarchy (`segmentation_hierarchy_from_saliency_values()`): without a target the result
   is its level where no weak boundary is left, with a target count its level with that many
   segments. Boundaries with less than three quarters of `crease_fraction` on creases (and not
