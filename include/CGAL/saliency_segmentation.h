@@ -126,14 +126,14 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   or the target, any boundary is merged, the least strength times the square root of the
   smaller segment's relative area first; a boundary's strength is its crease fraction, or for a
   short boundary at least twice `crease_fraction` (in proportion to its protrusion), so that a
-  limb set apart by a short boundary outlasts small creased pieces. These merges, continued down to one segment, are the
-  merge hierarchy (`segmentation_hierarchy_from_saliency_values()`): without a target the result
-  is its level where no weak boundary is left, with a target count its level with that many
-  segments. Boundaries with less than three quarters of `crease_fraction` on creases (and not
-  short) merge before the hierarchy's leaves: they are no part boundary at any level, so a level
-  finer than the automatic one never brings them back. With a target, as many parts are grown as
-  without one (at least twice the target),
-  and if the pipeline finds fewer segments than the target, small pieces are cut from the largest
+  limb set apart by a short boundary outlasts small creased pieces. These merges, continued down
+  to one segment, are the merge hierarchy (`segmentation_hierarchy_from_saliency_values()`):
+  without a target the result is its level where no weak boundary is left, with a target count
+  its level with that many segments. Boundaries with less than three quarters of
+  `crease_fraction` on creases (and not short) merge before the hierarchy's leaves: they are no
+  part boundary at any level, so a level finer than the automatic one never brings them back.
+  With a target, as many parts are grown as without one (at least twice the target), and if the
+  pipeline finds fewer segments than the target, small pieces are cut from the largest
   segments at their most salient vertices until there are as many. Segments smaller than 0.5%
   of the mesh area (slivers of the cuts) are merged first, and the smallest ones last while there
   are more than the budget, each into the neighbour with
