@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -263,19 +264,23 @@ BOOST_AUTO_TEST_CASE(merging_weak_boundaries_only_stops_at_the_kept_ones)
   BOOST_TEST(table.number_alive() == 1u);
 }
 
-BOOST_AUTO_TEST_CASE(short_boundaries_are_strong_below_the_automatic_level)
+BOOST_AUTO_TEST_CASE(shortness_of_a_boundary)
 {
   // A boundary of length 1 beside a smaller side of area a has the protrusion 4 pi a; with the
-  // ratio 7 it is short from a = 7 / (4 pi) on. Crease threshold 0.4, short score 2: a short
-  // boundary's strength is at least 0.8, a half-short one's at least 0.4.
+  // ratio 7 it is short (shortness 1) from a = 7 / (4 pi) on, and half as short at half that.
+  // Below the automatic level its strength is then at least 2 x 0.4 (the short score times the
+  // crease threshold), or 0.4 for the half-short one.
   const double full = 7.0 / (4.0 * CGAL_PI);
-  BOOST_TEST(msi::Segment_table::strength(0.1, full, 1.0, 0.4, 7.0, 2.0) == 0.8, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(msi::Segment_table::strength(0.1, 10 * full, 1.0, 0.4, 7.0, 2.0) == 0.8, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(msi::Segment_table::strength(0.1, full / 2, 1.0, 0.4, 7.0, 2.0) == 0.4, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(msi::Segment_table::strength(0.9, full, 1.0, 0.4, 7.0, 2.0) == 0.9); // creases count more
-  BOOST_TEST(msi::Segment_table::strength(0.1, full, 1.0, 0.4, 7.0, 0.0) == 0.1); // switched off
-  BOOST_TEST(msi::Segment_table::strength(0.1, full, 0.0, 0.4, 7.0, 2.0) == 0.1); // no length
-  BOOST_TEST(msi::Segment_table::strength(0.1, 0.0, 1.0, 0.4, 0.0, 2.0) == 0.8); // ratio 0: every boundary is short
+  const auto tolerance = boost::test_tools::tolerance(1e-12);
+  BOOST_TEST(msi::Segment_table::shortness(full, 1.0, 7.0) == 1.0, tolerance);
+  BOOST_TEST(msi::Segment_table::shortness(10 * full, 1.0, 7.0) == 1.0);
+  BOOST_TEST(msi::Segment_table::shortness(full / 2, 1.0, 7.0) == 0.5, tolerance);
+  BOOST_TEST(msi::Segment_table::shortness(full, 2.0, 7.0) == 0.25, tolerance); // twice as long
+  BOOST_TEST(msi::Segment_table::shortness(0.0, 1.0, 0.0) == 1.0);  // ratio 0: every boundary is short
+  BOOST_TEST(msi::Segment_table::shortness(full, 0.0, 7.0) == 1.0);  // no length: short
+  const double infinity = std::numeric_limits<double>::infinity();
+  BOOST_TEST(msi::Segment_table::shortness(1e9, 1.0, infinity) == 0.0); // an infinite ratio: none
+  BOOST_TEST(msi::Segment_table::shortness(1e9, 0.0, infinity) == 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)

@@ -168,16 +168,16 @@ public:
     }
   }
 
-  // The strength of a boundary below the automatic level (see merge_weak_boundaries): its crease
-  // score, or for a short boundary at least `short_boundary_score` times the crease threshold.
-  static double strength(double score, double smaller_area, double length, double threshold, double protrusion_ratio,
-                         double short_boundary_score)
+  // How short a boundary of length `length` is for its smaller side, of area `smaller_area`, in
+  // [0, 1]: the side's protrusion (its area over that of the disk the boundary spans, l^2 / 4 pi)
+  // over `protrusion_ratio`, at most 1; 1 is a short boundary (see merge_weak_boundaries). A
+  // ratio of 0 makes every boundary short, an infinite one none.
+  static double shortness(double smaller_area, double length, double protrusion_ratio)
   {
-    if(short_boundary_score <= 0 || !(length > 0))
-      return score;
-    const double protrusion = smaller_area * 4.0 * CGAL_PI / (length * length);
-    const double shortness = protrusion_ratio > 0 ? (std::min)(1.0, protrusion / protrusion_ratio) : 1.0;
-    return (std::max)(score, short_boundary_score * threshold * shortness);
+    const double short_area = protrusion_ratio * length * length / (4.0 * CGAL_PI);
+    if(std::isnan(short_area)) // an infinite ratio and no length
+      return 0.0;
+    return short_area > 0 ? (std::min)(1.0, smaller_area / short_area) : 1.0;
   }
 
   // Minima rule: two segments whose shared boundary does not run along a concave crease are
@@ -265,14 +265,12 @@ public:
           const double length = it->second.length;
           if(round == 0 && score >= threshold)
             continue;
-          const bool short_boundary = smaller_area * 4.0 * CGAL_PI >= protrusion_ratio * length * length;
-          if(round == 0 && short_boundary)
+          const double short_part = shortness(smaller_area, length, protrusion_ratio);
+          if(round == 0 && short_part >= 1)
             continue;
           const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
-          const std::pair<double, double> key{
-              round == 0 ? score : strength(score, smaller_area, length, threshold, protrusion_ratio, short_boundary_score) *
-                                       std::sqrt(smaller),
-              smaller};
+          const double strength = (std::max)(score, short_boundary_score * threshold * short_part);
+          const std::pair<double, double> key{round == 0 ? score : strength * std::sqrt(smaller), smaller};
           if(key < weakest_key) { weakest_key = key; weakest = it; }
         }
       }
