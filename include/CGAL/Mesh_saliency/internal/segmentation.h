@@ -49,7 +49,7 @@ struct Segmentation_settings
   double protrusion_ratio = 7.0;     // MINIMA_RULE: ... unless the smaller side is this many times the disk its boundary spans
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
   double sub_part_growth_size = 0.5;    // MINIMA_RULE: a sub-part takes every face it reaches up to this times PR_min
-  double sub_part_inner_depth = 0.5;    // MINIMA_RULE: the cut may move a sub-part's boundary inwards by this fraction of its depth
+  double sub_part_inner_depth = 0.25;   // MINIMA_RULE: the cut may move a sub-part's boundary inwards by this fraction of its depth
   Saliency_settings saliency;
 
   void check(const char* function_name) const

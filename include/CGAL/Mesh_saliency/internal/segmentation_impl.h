@@ -141,7 +141,7 @@ void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<double>&
   // any level: it merges before the leaves are numbered, so that the levels finer than the
   // automatic one only bring back boundaries that nearly passed. A target above the segments
   // left is reached by cut pieces instead (split_to_count). On the development split's 190
-  // models, 1 - RI with the human counts: 0.1081 with this, 0.1117 without, chosen by all five
+  // models, 1 - RI with the human counts: 0.1061 with this, 0.1143 without, chosen by all five
   // folds (the value: 0.75 against 0.5 and 1, measured before short_boundary_score, 0.1106
   // against 0.1111 and 0.1110); the automatic level does not change.
   if(merge_by_concavity && settings.settled_crease_ratio > 0)

@@ -139,10 +139,12 @@ private:
 // `sub_part_fraction` of the segment's remaining area becomes a segment of its own; the
 // merging then keeps it only where a concave crease or a short boundary sets it apart. A
 // feature that the growth reached, or a vertex of a new segment, seeds no more.
-// (Measured on the development split, 1 - RI without a target / by model: 0.130 / 0.131
-// without sub-parts; 0.117 / 0.114 with them and the deepest ring as terminal; 0.114 / 0.110
-// with half the depth. The fraction and the growth size have a plateau at 0.25-0.35 and
-// 0.4-0.6 of PR_min.)
+// (Measured on the first 95 development models, 1 - RI without a target / by model: 0.130 /
+// 0.131 without sub-parts; 0.117 / 0.114 with them and the deepest ring as terminal; 0.114 /
+// 0.110 with half the depth. On the 190, out of fold: 0.1084 / 0.1061 from a quarter of the
+// depth on, chosen by all five folds over half (0.1098 / 0.1081) and over 0.05-0.15 and 0.75
+// (in sample 0.1088-0.1089 / 0.1068-0.1072 and 0.1115 / 0.1084). The fraction and the growth
+// size have a plateau at 0.25-0.35 and 0.4-0.6 of PR_min.)
 inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& saliency,
                           const std::vector<Index>& features, const Segmentation_settings& settings,
                           double sliver_area, Part_cutter& cutter, Segment_table& segments,
