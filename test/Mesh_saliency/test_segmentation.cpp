@@ -268,8 +268,8 @@ BOOST_AUTO_TEST_CASE(shortness_of_a_boundary)
 {
   // A boundary of length 1 beside a smaller side of area a has the protrusion 4 pi a; with the
   // ratio 7 it is short (shortness 1) from a = 7 / (4 pi) on, and half as short at half that.
-  // Below the automatic level its strength is then at least 2 x 0.4 (the short score times the
-  // crease threshold), or 0.4 for the half-short one.
+  // (Below the automatic level, merge_weak_boundaries() takes a boundary's strength as at least
+  // short_boundary_score x crease threshold x shortness.)
   const double full = 7.0 / (4.0 * CGAL_PI);
   const auto tolerance = boost::test_tools::tolerance(1e-12);
   BOOST_TEST(msi::Segment_table::shortness(full, 1.0, 7.0) == 1.0, tolerance);
