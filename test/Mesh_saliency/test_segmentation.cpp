@@ -184,7 +184,8 @@ std::size_t number_of_segments(const std::vector<msi::Index>& segment_of)
 // The segments labelled `label`, merged by the minima rule: the automatic level of the merge
 // sequence with a budget of 16 segments, or its level with `target` segments.
 std::vector<msi::Index> merge_labelled_segments(const Shape& shape, const std::function<std::size_t(std::size_t)>& label,
-                                                std::size_t target = 0)
+                                                std::size_t target = 0,
+                                                double short_boundary_score = msi::Segmentation_settings().short_boundary_score)
 {
   const msi::Mesh_arrays arrays =
       msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
@@ -209,7 +210,7 @@ std::vector<msi::Index> merge_labelled_segments(const Shape& shape, const std::f
   std::vector<std::pair<msi::Index, msi::Index>> merges;
   table.log_merges(&merges);
   hierarchy.automatic = table.merge_weak_boundaries(defaults.crease_fraction, 16, defaults.concavity_threshold,
-                                                    defaults.protrusion_ratio, false, defaults.short_boundary_score);
+                                                    defaults.protrusion_ratio, false, short_boundary_score);
   hierarchy.merges = merges;
   // the log ends with every boundary merged: one segment for a connected mesh
   BOOST_TEST(hierarchy.coarsest() == 1u);
@@ -312,6 +313,51 @@ BOOST_AUTO_TEST_CASE(merging_to_a_count_drops_the_small_part_first)
   };
   BOOST_TEST(segment_of_part(1) != segment_of_part(0));
   BOOST_TEST(segment_of_part(2) == segment_of_part(0));
+}
+
+BOOST_AUTO_TEST_CASE(merging_to_a_count_keeps_a_short_boundary_before_a_small_creased_part)
+{
+  // A capped cylinder of radius 0.2 and length 2 with a small flat knob on its top, behind a
+  // concave crease. The segments: the cylinder's lower half, its upper half (the cut between
+  // them, across the smooth cylinder, is short: the upper half's protrusion is 10, above 7) and
+  // the knob. Both boundaries stand at the automatic level. Asked for two segments, the short
+  // boundary counts as short_boundary_score x crease_fraction = 0.8 of a crease, against the
+  // knob's full crease, weighed by the square roots of their smaller sides' areas (the upper half,
+  // 1.26, against the knob, 0.47): the knob merges and the cylinder stays cut. With a score of 0
+  // the cut, which runs on no crease, merges first and the knob stays apart.
+  const double r = 0.2, length = 2.0, knob_radius = 0.28, knob_height = 0.06;
+  std::vector<std::array<double, 2>> profile;
+  for(int i = 0; i <= 8; ++i)
+  {
+    const double a = -pi / 2 + (pi / 2) * i / 8;
+    profile.push_back({r * std::sin(a), r * std::cos(a)});
+  }
+  profile.front()[1] = 0;
+  for(int i = 1; i <= 20; ++i) profile.push_back({length * i / 20, r});
+  profile.push_back({length, knob_radius});
+  profile.push_back({length + knob_height, knob_radius});
+  profile.push_back({length + knob_height, 0.0});
+  const Shape shape = revolution(profile, 32);
+  const auto part = [&](std::size_t f) {
+    const auto& t = shape.triangles[f];
+    const double z = (shape.points[t[0]][2] + shape.points[t[1]][2] + shape.points[t[2]][2]) / 3;
+    return std::size_t(z < length / 2 ? 0 : z < length - 1e-9 ? 1 : 2);
+  };
+  const auto first_of = [&](std::size_t p) {
+    std::size_t f = 0;
+    while(f < shape.triangles.size() && part(f) != p) ++f;
+    BOOST_TEST_REQUIRE(f < shape.triangles.size());
+    return f;
+  };
+  const std::size_t lower_half = first_of(0), upper_half = first_of(1), knob = first_of(2);
+
+  BOOST_TEST(number_of_segments(merge_labelled_segments(shape, part)) == 3u); // the automatic level
+  const auto by_default = merge_labelled_segments(shape, part, 2);
+  BOOST_TEST(by_default[lower_half] != by_default[upper_half]);
+  BOOST_TEST(by_default[knob] == by_default[upper_half]);
+  const auto by_crease_alone = merge_labelled_segments(shape, part, 2, 0.0);
+  BOOST_TEST(by_crease_alone[lower_half] == by_crease_alone[upper_half]);
+  BOOST_TEST(by_crease_alone[knob] != by_crease_alone[upper_half]);
 }
 
 // One segment holding the whole of `shape`; returns the segment of every face after
