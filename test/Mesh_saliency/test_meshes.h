@@ -83,8 +83,9 @@ inline Shape revolution(const std::vector<std::array<double, 2>>& profile, int n
   return s;
 }
 
-// A capsule: a cylinder of radius r and length L along z with hemispherical caps.
-inline Shape capsule(double r, double L, int n_theta, int cap_rows, int body_rows)
+// The profile (z, r) of a cylinder of radius r from z = 0 to L with a hemispherical cap below,
+// open at its top ring (z = L); revolution() needs a last point with r = 0 to close it.
+inline std::vector<std::array<double, 2>> capped_tube_profile(double r, double L, int cap_rows, int body_rows)
 {
   std::vector<std::array<double, 2>> profile;
   for(int i = 0; i <= cap_rows; ++i)
@@ -92,14 +93,22 @@ inline Shape capsule(double r, double L, int n_theta, int cap_rows, int body_row
     const double a = -pi / 2 + (pi / 2) * i / cap_rows;
     profile.push_back({r * std::sin(a), r * std::cos(a)});
   }
+  profile.front()[1] = 0;
   for(int i = 1; i <= body_rows; ++i)
     profile.push_back({L * i / body_rows, r});
+  return profile;
+}
+
+// A capsule: a cylinder of radius r and length L along z with hemispherical caps.
+inline Shape capsule(double r, double L, int n_theta, int cap_rows, int body_rows)
+{
+  std::vector<std::array<double, 2>> profile = capped_tube_profile(r, L, cap_rows, body_rows);
   for(int i = 1; i <= cap_rows; ++i)
   {
     const double a = (pi / 2) * i / cap_rows;
     profile.push_back({L + r * std::sin(a), r * std::cos(a)});
   }
-  profile.front()[1] = profile.back()[1] = 0;
+  profile.back()[1] = 0;
   return revolution(profile, n_theta);
 }
 

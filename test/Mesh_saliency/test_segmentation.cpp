@@ -326,14 +326,7 @@ BOOST_AUTO_TEST_CASE(merging_to_a_count_keeps_a_short_boundary_before_a_small_cr
   // 1.26, against the knob, 0.47): the knob merges and the cylinder stays cut. With a score of 0
   // the cut, which runs on no crease, merges first and the knob stays apart.
   const double r = 0.2, length = 2.0, knob_radius = 0.28, knob_height = 0.06;
-  std::vector<std::array<double, 2>> profile;
-  for(int i = 0; i <= 8; ++i)
-  {
-    const double a = -pi / 2 + (pi / 2) * i / 8;
-    profile.push_back({r * std::sin(a), r * std::cos(a)});
-  }
-  profile.front()[1] = 0;
-  for(int i = 1; i <= 20; ++i) profile.push_back({length * i / 20, r});
+  std::vector<std::array<double, 2>> profile = capped_tube_profile(r, length, 8, 20);
   profile.push_back({length, knob_radius});
   profile.push_back({length + knob_height, knob_radius});
   profile.push_back({length + knob_height, 0.0});

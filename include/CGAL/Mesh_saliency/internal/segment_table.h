@@ -212,7 +212,7 @@ public:
   // threshold, in proportion to its protrusion up to `protrusion_ratio`. (Measured on the
   // development split's 190 models, 1 - RI with the human counts: 0.1106 with the crease score
   // alone, 0.1081 with 2, in sample and out of fold; in sample 0.1098 with 1, 0.1092-0.1104 with
-  // 3-10; the automatic level changes on 3 models. With the sub-parts' cut of today, 0.1092
+  // 3-10; the automatic level changes on 3 models. At sub_part_inner_depth 0.25, 0.1092
   // and 0.1061.)
   // With `weak_only`, the merging stops when no weak boundary is left (and returns the number
   // of segments then).
