@@ -27,6 +27,13 @@ using Shape = CGAL::Mesh_saliency::Generated_shape;
 
 constexpr double pi = 3.14159265358979323846;
 
+// The height (z) of the centroid of triangle f.
+inline double centroid_height(const Shape& s, std::size_t f)
+{
+  const auto& t = s.triangles[f];
+  return (s.points[t[0]][2] + s.points[t[1]][2] + s.points[t[2]][2]) / 3;
+}
+
 // An open (nx x ny)-cell grid over [0, nx*h] x [0, ny*h] with height z(x, y), triangulated.
 inline Shape grid(int nx, int ny, double h, const std::function<double(double, double)>& z)
 {

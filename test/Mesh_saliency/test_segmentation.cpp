@@ -291,10 +291,7 @@ BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
   // long (ratio 2 + 2 L / r = 4) is merged
   const Shape shape = capsule(0.1, 2.0, 32, 8, 40);
   const auto below = [&](double height) {
-    return [&shape, height](std::size_t f) {
-      const auto& t = shape.triangles[f];
-      return std::size_t((shape.points[t[0]][2] + shape.points[t[1]][2] + shape.points[t[2]][2]) / 3 < height);
-    };
+    return [&shape, height](std::size_t f) { return std::size_t(centroid_height(shape, f) < height); };
   };
   BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(1.2))) == 2u);
   BOOST_TEST(number_of_segments(merge_labelled_segments(shape, below(0.1))) == 1u);
@@ -332,8 +329,7 @@ BOOST_AUTO_TEST_CASE(merging_to_a_count_keeps_a_short_boundary_before_a_small_cr
   profile.push_back({length + knob_height, 0.0});
   const Shape shape = revolution(profile, 32);
   const auto part = [&](std::size_t f) {
-    const auto& t = shape.triangles[f];
-    const double z = (shape.points[t[0]][2] + shape.points[t[1]][2] + shape.points[t[2]][2]) / 3;
+    const double z = centroid_height(shape, f);
     return std::size_t(z < length / 2 ? 0 : z < length - 1e-9 ? 1 : 2);
   };
   const auto first_of = [&](std::size_t p) {
@@ -700,8 +696,7 @@ BOOST_AUTO_TEST_CASE(a_part_thinner_than_the_fuzzy_region_keeps_its_inner_half)
   std::vector<msi::Index> part;
   for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
   {
-    const auto& t = shape.triangles[f];
-    if(shape.points[t[0]][2] + shape.points[t[1]][2] + shape.points[t[2]][2] < 3 * 0.6)
+    if(centroid_height(shape, f) < 0.6)
     {
       in_part[f] = 1;
       part.push_back(msi::Index(f));
