@@ -11,6 +11,8 @@
 // segmentations in seg/N/N_k.seg (the development split) or
 // seg/Benchmark/N/N_k.seg (the full download), nseg_by_model.txt.
 
+#include <CGAL/Mesh_saliency/IO/write_file.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstddef>
@@ -22,7 +24,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -144,27 +145,17 @@ inline std::vector<int> parse_ids(const std::string& text)
   return ids;
 }
 
-// Writes through a temporary file in the same folder, then renames it, so an
-// interrupted run never leaves a truncated result behind.
+// Writes through a temporary file in the same folder, then renames it (write_file_checked()),
+// so an interrupted run never leaves a truncated result behind, and something that is not a
+// regular file (a device, a directory) is never replaced. The folder is created if needed.
 inline void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write)
 {
   if(path.has_parent_path())
     fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if(!out)
-      throw std::runtime_error(tmp.string() + ": cannot create");
+  CGAL::Mesh_saliency::write_file_checked(path.string(), [&](std::ostream& out) {
     write(out);
-    out.flush();
-    if(!out)
-    {
-      out.close();
-      std::remove(tmp.string().c_str());
-      throw std::runtime_error(tmp.string() + ": write error");
-    }
-  }
-  fs::rename(tmp, path);
+    return true;
+  });
 }
 
 } // namespace psb

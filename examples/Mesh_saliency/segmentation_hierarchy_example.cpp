@@ -8,11 +8,11 @@
 #include <CGAL/Surface_mesh/IO/PLY.h>
 
 #include <CGAL/saliency_segmentation.h>
+#include <CGAL/Mesh_saliency/IO/write_file.h>
 #include <CGAL/Mesh_saliency/color.h>
 #include <CGAL/Mesh_saliency/shapes.h>
 
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -23,6 +23,16 @@ namespace ms = CGAL::Mesh_saliency;
 
 int main(int argc, char* argv[])
 {
+  // The number of segments: a whole number from 1 (more than the finest level gives the finest).
+  char* end = nullptr;
+  const unsigned long long requested = argc > 1 ? std::strtoull(argv[1], &end, 10) : 0;
+  if(argc > 1 && (end == argv[1] || *end != '\0' || requested == 0 || argv[1][0] == '-'))
+  {
+    std::cerr << "Error: '" << argv[1] << "' is not a number of segments (a whole number from 1)\n";
+    return EXIT_FAILURE;
+  }
+  const std::string ply = argc > 2 ? argv[2] : "hierarchy_level.ply";
+
   Mesh mesh;
   ms::copy_to_mesh(ms::make_default_shape(), mesh);
 
@@ -44,18 +54,22 @@ int main(int argc, char* argv[])
       break;
   }
 
-  const std::size_t wanted = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : hierarchy.automatic_number_of_segments();
-  const std::string ply = argc > 2 ? argv[2] : "hierarchy_level.ply";
+  const std::size_t wanted = argc > 1 ? std::size_t(requested) : hierarchy.automatic_number_of_segments();
   const std::size_t written = hierarchy.segments(mesh, segment_ids, wanted);
   auto colors = mesh.add_property_map<face_descriptor, CGAL::IO::Color>("f:color").first;
   for(face_descriptor f : faces(mesh))
     colors[f] = ms::segment_color(segment_ids[f]);
   mesh.remove_property_map(segment_ids); // the PLY gets positions, faces and colours only
-  std::ofstream out(ply, std::ios::binary);
-  CGAL::IO::set_binary_mode(out);
-  if(!CGAL::IO::write_PLY(out, mesh))
+  try
   {
-    std::cerr << "Error: cannot write " << ply << "\n";
+    ms::write_file_checked(ply, [&mesh](std::ostream& out) { // written whole or not at all
+      CGAL::IO::set_binary_mode(out);
+      return CGAL::IO::write_PLY(out, mesh);
+    });
+  }
+  catch(const ms::File_write_error& e)
+  {
+    std::cerr << "Error: " << e.what() << "\n";
     return EXIT_FAILURE;
   }
   std::cout << "written:  " << ply << " with " << written << " segments\n";

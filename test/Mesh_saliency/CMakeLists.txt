@@ -25,7 +25,7 @@ set(MESH_SALIENCY_PSB_DIR "${PROJECT_SOURCE_DIR}/../shared/psb" CACHE PATH
 # test_read_mesh are the heaviest files).
 set(MESH_SALIENCY_TEST_SUITES
   test_robustness test_rings test_part_saliency test_vertex_saliency
-  test_read_mesh test_segmentation test_seg_io test_evaluation)
+  test_read_mesh test_segmentation test_seg_io test_write_file test_evaluation)
 set(MESH_SALIENCY_TEST_UNITS 1 CACHE STRING
     "Translation units the test suites are compiled in (0: one per file)")
 

@@ -8,6 +8,7 @@
 // input on which the fuzzer found CGAL 5.5's OFF reader reading out of bounds, overflowing or
 // allocating what a header announces is refused with a message naming the problem; the valid
 // OFF variants, ASCII and binary, read as CGAL reads them; soups are repaired only when asked.
+// PLY, OBJ and STL files read as written, and every hostile file of issue 25 refused.
 // Every input is generated here.
 
 #include <boost/test/unit_test.hpp>
@@ -17,6 +18,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +26,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 // One suite per file, named after the file: CTest runs it alone (--run_test=test_read_mesh).
@@ -288,11 +291,273 @@ BOOST_AUTO_TEST_CASE(files)
   Mesh n;
   const std::string missing = (dir / "missing.off").string();
   BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(missing, n), ms::Mesh_read_error,
-                        [&](const ms::Mesh_read_error& e) { return std::string(e.what()) == missing + ": cannot open the file"; });
+                        [&](const ms::Mesh_read_error& e) { return std::string(e.what()) == missing + ": no such file"; });
   const std::string missing_ply = (dir / "missing.ply").string();
   BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(missing_ply, n), ms::Mesh_read_error,
-                        [&](const ms::Mesh_read_error& e) { return std::string(e.what()) == missing_ply + ": cannot open the file"; });
+                        [&](const ms::Mesh_read_error& e) { return std::string(e.what()) == missing_ply + ": no such file"; });
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// A file of its own in a fresh folder, removed with it.
+struct Scratch_folder
+{
+  std::filesystem::path dir;
+  explicit Scratch_folder(const std::string& name) : dir(std::filesystem::temp_directory_path() / name)
+  {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  ~Scratch_folder() { std::filesystem::remove_all(dir); }
+  std::string file(const std::string& name, const std::string& bytes) const
+  {
+    const std::string path = (dir / name).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+};
+
+std::string le32(std::uint32_t w)
+{
+  std::string s(4, '\0');
+  for(int k = 0; k < 4; ++k)
+    s[k] = char((w >> (8 * k)) & 0xff);
+  return s;
+}
+std::string le_float(float f)
+{
+  std::uint32_t w;
+  std::memcpy(&w, &f, 4);
+  return le32(w);
+}
+
+const float tetrahedron_points[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+const int tetrahedron_triangles[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+
+std::string ply_header(const std::string& format, const std::string& index_type = "int")
+{
+  return "ply\nformat " + format + " 1.0\ncomment made by the test\nelement vertex 4\nproperty float x\n"
+         "property float y\nproperty float z\nproperty uchar red\nelement face 4\nproperty list uchar " +
+         index_type + " vertex_indices\nproperty float quality\nend_header\n";
+}
+
+// The tetrahedron, with a colour per vertex and a quality per face the reader skips; `value`
+// replaces vertex 1's y.
+std::string binary_ply(float value = 0, std::uint32_t last_index = 2)
+{
+  std::string s = ply_header("binary_little_endian");
+  for(int v = 0; v < 4; ++v)
+  {
+    for(int k = 0; k < 3; ++k)
+      s += le_float(v == 1 && k == 1 ? value : tetrahedron_points[v][k]);
+    s += char(200);
+  }
+  for(int f = 0; f < 4; ++f)
+  {
+    s += char(3);
+    for(int k = 0; k < 3; ++k)
+      s += le32(f == 3 && k == 2 ? last_index : std::uint32_t(tetrahedron_triangles[f][k]));
+    s += le_float(0.5f);
+  }
+  return s;
+}
+
+std::string binary_stl(float value = 0)
+{
+  std::string s(80, ' ');
+  s += le32(4);
+  for(int f = 0; f < 4; ++f)
+  {
+    for(int k = 0; k < 3; ++k)
+      s += le_float(0);
+    for(int c = 0; c < 3; ++c)
+      for(int k = 0; k < 3; ++k)
+      {
+        const int v = tetrahedron_triangles[f][c];
+        s += le_float(v == 3 && k == 1 ? value : tetrahedron_points[v][k]);
+      }
+    s += std::string(2, '\0');
+  }
+  return s;
+}
+
+// The faces of `m` as lists of points, in face order.
+std::vector<std::vector<Kernel::Point_3>> face_points(const Mesh& m)
+{
+  std::vector<std::vector<Kernel::Point_3>> out;
+  for(auto f : faces(m))
+  {
+    out.emplace_back();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+      out.back().push_back(m.point(v));
+  }
+  return out;
+}
+
+} // namespace
+
+// PLY (ASCII, binary of either byte order), OBJ and STL (ASCII, binary): the same tetrahedron,
+// faces in file order, each face starting at its first corner in the file.
+BOOST_AUTO_TEST_CASE(ply_obj_stl_read_as_written)
+{
+  const Scratch_folder scratch("mesh_saliency_test_formats");
+  std::string ascii_ply = ply_header("ascii");
+  for(const auto& p : tetrahedron_points)
+    ascii_ply += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " 7\n";
+  std::string obj = "# tetrahedron\no t\n", ascii_stl = "solid t\n";
+  for(const auto& p : tetrahedron_points)
+    obj += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\nvn 0 0 1\n";
+  std::string big_endian = ply_header("binary_big_endian", "uint");
+  for(int v = 0; v < 4; ++v)
+  {
+    for(int k = 0; k < 3; ++k)
+      big_endian += be_float(tetrahedron_points[v][k]);
+    big_endian += char(1);
+  }
+  for(int f = 0; f < 4; ++f)
+  {
+    const int* t = tetrahedron_triangles[f];
+    ascii_ply += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + " 0.5\n";
+    // OBJ: 1-based, then relative, with texture and normal indices
+    obj += f % 2 == 0 ? "f " + std::to_string(t[0] + 1) + "/1/1 " + std::to_string(t[1] + 1) + "//1 " + std::to_string(t[2] + 1) + "\n"
+                      : "f " + std::to_string(t[0] - 4) + " " + std::to_string(t[1] - 4) + " " + std::to_string(t[2] - 4) + "\n";
+    ascii_stl += "  facet normal 0 0 0\n    outer loop\n";
+    for(int c = 0; c < 3; ++c)
+    {
+      const float* p = tetrahedron_points[t[c]];
+      ascii_stl += "      vertex " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+    }
+    ascii_stl += "    endloop\n  endfacet\n";
+    big_endian += char(3);
+    for(int k = 0; k < 3; ++k)
+      big_endian += be32(std::uint32_t(t[k]));
+    big_endian += be_float(0.5f);
+  }
+  ascii_stl += "endsolid t\n";
+  Mesh expected;
+  BOOST_REQUIRE(ms::read_polygon_mesh_checked(scratch.file("t.off", std::string("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n") +
+                                                                       "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"),
+                                              expected)
+                  .empty());
+  const std::vector<std::pair<std::string, std::string>> files = {
+    {"ascii.ply", ascii_ply}, {"binary.PLY", binary_ply()}, {"big_endian.ply", big_endian},
+    {"t.obj", obj},           {"ascii.stl", ascii_stl},     {"binary.stl", binary_stl()}};
+  for(const auto& [name, bytes] : files)
+  {
+    BOOST_TEST_INFO("file " << name);
+    Mesh m;
+    BOOST_CHECK(ms::read_polygon_mesh_checked(scratch.file(name, bytes), m).empty());
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(m) && CGAL::is_closed(m));
+    BOOST_CHECK_EQUAL(num_vertices(m), 4u);
+    BOOST_CHECK(face_points(m) == face_points(expected));
+  }
+}
+
+// Every hostile file of issue 25 that reached CGAL's unchecked readers: a message naming the
+// file and the problem, and an empty mesh.
+BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
+{
+  const Scratch_folder scratch("mesh_saliency_test_hostile");
+  const std::string ply3 = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string obj3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  std::string binary_list = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  for(int k = 0; k < 9; ++k)
+    binary_list += le_float(k == 4 ? 1.f : 0.f);
+  binary_list += le32(100000000);
+  const std::vector<std::pair<std::pair<std::string, std::string>, std::string>> cases = {
+    {{"oor.ply", ply3 + "3 0 1 1000000\n"}, "face 0 refers to vertex 1000000, but there are 3 vertices"},
+    {{"n.ply", ply3 + "3 0 1 3\n"}, "face 0 refers to vertex 3, but there are 3 vertices"},
+    {{"neg.ply", ply3 + "3 0 1 -1\n"}, "face 0 has a negative vertex index -1"},
+    {{"huge.ply", binary_ply(0, 0xFFFFFFFFu)}, "face 3 has a negative vertex index -1"},
+    {{"short_list.ply", ply3 + "2 0 1\n"}, "face 0 has 2 vertices, at least 3 are needed"},
+    {{"text.ply", ply3 + "3 0 1 x\n"}, "line 13: 'x' is not an integer of the property's type"},
+    {{"cut.ply", ply3 + "3 0 1"}, "face 0, property vertex_indices: a list of 3 values, more than the 4 bytes left hold"},
+    {{"cut2.ply", ply3 + "3 0 1   "}, "the file ends in face 0, property vertex_indices"},
+    {{"nan.ply", binary_ply(std::nanf(""))}, "vertex 1 has a coordinate that is not a finite number (nan)"},
+    {{"inf.ply", binary_ply(HUGE_VALF)}, "vertex 1 has a coordinate that is not a finite number (inf)"},
+    {{"spin.ply", "ply\nformat ascii 1.0\nelement junk 9223372036854775807\nend_header\n"}, "no vertex element"},
+    {{"announced.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+                       "property float z\nend_header\n0 0 0\n"},
+     "the header announces 1000000000 vertex elements of at least 6 bytes each, more than the 6 bytes after the header hold"},
+    {{"list.ply", binary_list}, "face 0, property vertex_indices: a list of 100000000 values, more than the 0 bytes left hold"},
+    {{"no_y.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float z\nend_header\n0 0\n"},
+     "the vertex element has no property y"},
+    {{"no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"}, "the header has no end_header line"},
+    {{"zero.obj", obj3 + "f 0 1 2\n"}, "line 4: '0' is not a vertex index"},
+    {{"past.obj", obj3 + "f 1 2 4\n"}, "line 4: vertex index 4, but there are 3 vertices (counted from 1)"},
+    {{"relative.obj", "v 0 0 0\nf -3 -2 -1\nv 1 0 0\nv 0 1 0\n"},
+     "line 2: the relative index -3 refers to a vertex before the first (1 defined so far)"},
+    {{"overflow.obj", obj3 + "f 1 2 99999999999999999999\n"}, "line 4: '99999999999999999999' is not a vertex index"},
+    {{"token.obj", obj3 + "f 1 2 " + std::string(5000, '3') + "\n"}, "line 4: '333333333333333333333333...' is not a vertex index"},
+    {{"two.obj", obj3 + "f 1 2\n"}, "line 4: a face needs at least 3 vertices, it has 2"},
+    {{"coordinate.obj", "v 0 0 zero\n"}, "line 1: 'zero' is not a number"},
+    {{"nan.obj", "v 0 nan 0\n"}, "line 1: vertex 1 has a coordinate that is not a finite number (nan)"},
+    {{"nan.stl", binary_stl(std::nanf(""))}, "a corner of triangle 1 has a coordinate that is not a finite number (nan)"},
+    {{"short.stl", "abc"}, "not an STL file: 3 bytes, shorter than a binary STL's header and not starting with 'solid'"},
+    {{"empty.stl", ""}, "not an STL file: 0 bytes"},
+    {{"garbage.stl", std::string(80, 'x') + le32(1) + "abc"}, "neither a binary STL (its 87 bytes are not the 84 + 50 x 1"},
+    {{"ascii.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nendloop\nendfacet\n"},
+     "line 5: a facet with 1 vertices, at least 3 are needed"},
+    {{"zero.stl", std::string(80, ' ') + le32(0)}, "no faces nor vertices, nothing to segment"},
+    {{"empty.off", "OFF\n0 0 0\n"}, "no faces nor vertices, nothing to segment"},
+    {{"points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"}, "vertices but no faces, nothing to segment"},
+    {{"points.obj", obj3}, "vertices but no faces, nothing to segment"},
+    {{"oor.ts", "GOCAD TSurf 1\nTFACE\nVRTX 1 0 0 0\nVRTX 2 1 0 0\nVRTX 3 0 1 0\nTRGL 1 2 1000000\nEND\n"},
+     "the format '.ts' is not read"},
+    {{"no_extension", "OFF\n"}, "the format (no extension) is not read"}};
+  for(const auto& [file, expected] : cases)
+  {
+    const std::string path = scratch.file(file.first, file.second);
+    BOOST_TEST_INFO("file " << file.first);
+    Mesh m;
+    ms::Mesh_read_options both;
+    both.repair = both.triangulate = true;
+    BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(path, m, both), ms::Mesh_read_error,
+                          [&](const ms::Mesh_read_error& e) {
+                            BOOST_TEST_INFO("message: " << e.what());
+                            return std::string(e.what()).find(path + ": " + expected) == 0;
+                          });
+    BOOST_CHECK(m.is_empty());
+  }
+  // Not regular files: a folder named like a mesh, a device behind a symbolic link.
+  std::filesystem::create_directories(scratch.dir / "folder.off");
+  std::filesystem::create_symlink("/dev/zero", scratch.dir / "zero.off");
+  for(const char* name : {"folder.off", "zero.off"})
+  {
+    Mesh m;
+    const std::string path = (scratch.dir / name).string();
+    BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(path, m), ms::Mesh_read_error, [&](const ms::Mesh_read_error& e) {
+      return std::string(e.what()) == path + ": not a regular file (a directory, a device or a FIFO), not read";
+    });
+  }
+}
+
+// A polygon through the same vertex again and again (1.5 million references in the issue, more
+// than 120 s in CGAL's repair, which starts its scan over after each split): split in one pass.
+BOOST_AUTO_TEST_CASE(pinched_polygons_are_split_in_one_pass)
+{
+  std::vector<std::vector<std::size_t>> polygons = {{0, 1, 2, 0, 3, 4}, {5, 5, 6, 7}, {0, 1, 2}, {1, 2, 3, 1, 2, 3}};
+  BOOST_CHECK_EQUAL(ms::internal::split_pinched_polygons(polygons, 8), 2u);
+  const std::vector<std::vector<std::size_t>> expected = {{0, 3, 4}, {5, 5, 6, 7}, {0, 1, 2}, {1, 2, 3}, {0, 1, 2}, {1, 2, 3}};
+  BOOST_CHECK(polygons == expected); // the loops at the end; consecutive repeats left in polygons not split
+
+  const Scratch_folder scratch("mesh_saliency_test_pinched");
+  std::string off = "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n300000";
+  for(int k = 0; k < 100000; ++k)
+    off += " 0 1 2";
+  Mesh m;
+  ms::Mesh_read_options repair;
+  repair.repair = true;
+  const std::vector<std::string> notes = ms::read_polygon_mesh_checked(scratch.file("p.off", off + "\n"), m, repair);
+  BOOST_REQUIRE(!notes.empty());
+  BOOST_TEST_INFO("note: " << notes[0]);
+  BOOST_CHECK(notes[0].find("1 polygons through a vertex more than once split into 100000, 1 duplicate or unused points "
+                            "and 99999 degenerate or duplicate polygons removed") != std::string::npos);
+  BOOST_CHECK_EQUAL(num_faces(m), 1u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -112,7 +112,7 @@ BOOST_AUTO_TEST_CASE(missing_file)
 {
   const std::string path = "/nonexistent/dir/model.seg";
   check_error([&] { MS::read_seg(path); }, path, 0, "cannot open");
-  check_error([&] { MS::write_seg(path, std::vector<int>{1}); }, path, 0, "cannot create");
+  check_error([&] { MS::write_seg(path, std::vector<int>{1}); }, path, 0, "no folder");
 }
 
 BOOST_AUTO_TEST_CASE(write_read_round_trip)

@@ -587,13 +587,39 @@ BOOST_AUTO_TEST_CASE(opposite_features_maximise_the_perimeter)
 {
   msi::Mesh_arrays arrays;
   arrays.points = {{0, 0, 0}, {1, 0, 0}, {-3, 0, 0}, {0, 2, 0}, {4, 0.5, 0}};
+  const std::vector<double> saliency(arrays.points.size(), 0.5);
   const std::vector<msi::Index> features = {0, 1, 2, 3, 4};
-  const auto [a, b] = msi::opposite_features(arrays, features, msi::Vec3{0, 0, 0});
+  const auto [a, b] = msi::opposite_features(arrays, saliency, features, msi::Vec3{0, 0, 0});
   BOOST_TEST(a == 2u); // (-3, 0) and (4, 0.5): perimeter 7.02 + 3 + 4.03
   BOOST_TEST(b == 4u);
-  const auto [c, d] = msi::opposite_features(arrays, std::vector<msi::Index>{3}, msi::Vec3{0, 0, 0});
+  const auto [c, d] = msi::opposite_features(arrays, saliency, std::vector<msi::Index>{3}, msi::Vec3{0, 0, 0});
   BOOST_TEST(c == 3u);
   BOOST_TEST(d == 3u);
+}
+
+// Past maximum_opposite_candidates features, the most salient ones are searched: a pair far
+// apart but of low saliency no longer wins, and the cost stays linear.
+BOOST_AUTO_TEST_CASE(opposite_features_search_the_most_salient_when_there_are_many)
+{
+  const std::size_t m = msi::maximum_opposite_candidates + 2;
+  msi::Mesh_arrays arrays;
+  std::vector<double> saliency;
+  std::vector<msi::Index> features;
+  for(std::size_t i = 0; i < m; ++i)
+  {
+    arrays.points.push_back({double(i), 0, 0});
+    saliency.push_back(i < 2 ? 0.1 : 0.9); // the two least salient are...
+    features.push_back(msi::Index(i));
+  }
+  arrays.points[0] = {-5000, 0, 0}; // ...also the farthest apart
+  arrays.points[1] = {0, 5000, 0};
+  const auto [a, b] = msi::opposite_features(arrays, saliency, features, msi::Vec3{0, 0, 0});
+  BOOST_TEST(a == 2u); // among the salient ones: the extremes of the row, 2 and m - 1
+  BOOST_TEST(b == m - 1);
+  saliency[0] = saliency[1] = 0.9; // all equally salient: ties go to the smaller indices, so 0 and 1 are in
+  const auto [c, d] = msi::opposite_features(arrays, saliency, features, msi::Vec3{0, 0, 0});
+  BOOST_TEST(c == 0u);
+  BOOST_TEST(d == 1u);
 }
 
 struct Limb_fixture

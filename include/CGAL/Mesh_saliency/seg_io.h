@@ -7,6 +7,8 @@
 #ifndef CGAL_MESH_SALIENCY_SEG_IO_H
 #define CGAL_MESH_SALIENCY_SEG_IO_H
 
+#include <CGAL/Mesh_saliency/IO/write_file.h>
+
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -229,17 +231,27 @@ void write_seg(std::ostream& out, const std::vector<Id>& ids, const std::string&
 /*!
   \ingroup PkgMeshSaliencyRef
 
-  Writes `ids` into the file `filename` in the `.seg` format.
+  Writes `ids` into the file `filename` in the `.seg` format, through `write_file_checked()`:
+  the file is written whole or left as it was, and something that is not a regular file is
+  never replaced.
 
-  \throws Seg_io_error when the file cannot be created or written, or an id is negative.
+  \throws Seg_io_error when the file is refused, cannot be created or written, or an id is
+  negative.
 */
 template <class Id>
 void write_seg(const std::string& filename, const std::vector<Id>& ids)
 {
-  std::ofstream out(filename);
-  if(!out)
-    throw Seg_io_error(filename, 0, std::string("cannot create: ") + std::strerror(errno));
-  write_seg(out, ids, filename);
+  try
+  {
+    write_file_checked(filename, [&](std::ostream& out) {
+      write_seg(out, ids, filename);
+      return true;
+    });
+  }
+  catch(const File_write_error& e)
+  {
+    throw Seg_io_error(filename, 0, std::string(e.what()).substr(filename.size() + 2));
+  }
 }
 
 /*!

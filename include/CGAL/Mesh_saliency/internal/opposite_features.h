@@ -9,6 +9,8 @@
 
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -22,9 +24,25 @@ namespace internal {
 // step; this returns the maximising pair. With one feature, both members are that feature.
 // Ties go to the first pair in the order of `features`.
 // \pre `features` is not empty.
-inline std::pair<Index, Index> opposite_features(const Mesh_arrays& mesh, const std::vector<Index>& features,
-                                                 const Vec3& centre)
+// The search is quadratic: with more than `maximum_opposite_candidates` features (a rough or
+// zigzag surface can make a local maximum of one vertex in seven), only that many of the most
+// salient take part, so that a call costs O(m) plus a constant (a zigzag triangle strip of 1M
+// vertices has 54,817 features, and took more than 120 s). The development split's 190 models
+// have at most 482 features, so none of their results depends on it.
+constexpr std::size_t maximum_opposite_candidates = 1024;
+
+inline std::pair<Index, Index> opposite_features(const Mesh_arrays& mesh, const std::vector<double>& saliency,
+                                                 std::vector<Index> features, const Vec3& centre)
 {
+  if(features.size() > maximum_opposite_candidates)
+  {
+    const auto more_salient = [&](Index u, Index v) {
+      return saliency[u] > saliency[v] || (saliency[u] == saliency[v] && u < v);
+    };
+    std::nth_element(features.begin(), features.begin() + maximum_opposite_candidates, features.end(), more_salient);
+    features.resize(maximum_opposite_candidates);
+    std::sort(features.begin(), features.end()); // the order that breaks ties, as without the cap
+  }
   std::pair<Index, Index> best{features.front(), features.front()};
   double best_perimeter = -1;
   for(std::size_t i = 0; i < features.size(); ++i)

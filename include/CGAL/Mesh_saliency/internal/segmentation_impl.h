@@ -92,7 +92,7 @@ void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<double>&
       break;
 
     const Vec3 centre = (remaining_area > 0 ? 1.0 / remaining_area : 0.0) * moment;
-    const auto [a, b] = opposite_features(mesh, candidates, centre);
+    const auto [a, b] = opposite_features(mesh, saliency, std::move(candidates), centre);
     const Index seed = saliency[b] > saliency[a] ? b : a;
     used[seed] = 1;
 

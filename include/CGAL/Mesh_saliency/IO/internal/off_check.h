@@ -24,6 +24,7 @@
 // - 4OFF vertices with w = 0 fail CGAL_assertion(w != 0) or divide by zero.
 // The checker allocates nothing in proportion to the counts and reads each byte once.
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -326,9 +327,9 @@ private:
     std::size_t end = s_.find('\n', p_);
     if(end == std::string::npos)
       end = s_.size();
-    std::size_t stop = s_.find('#', p_);
-    if(stop == std::string::npos || stop > end)
-      stop = end;
+    // '#' is looked for in this line only: searching the rest of the file made the check
+    // quadratic (100k faces: 4 s).
+    const std::size_t stop = std::size_t(std::find(s_.begin() + p_, s_.begin() + end, '#') - s_.begin());
     std::size_t q = p_;
     p_ = end;
     while(q < stop)
