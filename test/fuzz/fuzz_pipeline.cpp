@@ -4,13 +4,15 @@
 //
 // Author(s): The Mesh_saliency authors
 
-// libFuzzer target: OFF bytes -> CGAL's OFF reader -> vertex saliency -> segmentation ->
+// libFuzzer target: OFF, PLY, OBJ or STL bytes -> the checked readers -> vertex saliency -> segmentation ->
 // benchmark metrics and .seg round trip, on a Surface_mesh or a Polyhedron_3. Built with
 // -fsanitize=fuzzer,address,undefined by build.sh; run by run_fuzzer.sh.
 //
-// The input is an OFF file (any variant: COFF, NOFF, STCOFF, 4OFF, nOFF, binary), read into a
-// Surface_mesh by the shipped programs' reading path, read_OFF_checked() (the strict check, then
-// CGAL's reader), and copied into a Polyhedron_3 for half of the inputs; its last byte also
+// The input is a mesh file read into a Surface_mesh by the shipped programs' reading path
+// (read_bytes_checked(), what read_polygon_mesh_checked() does once the bytes are read): PLY
+// when it starts with "ply", STL with "solid" or "STLB" (a binary STL's header), OBJ with "v " or
+// "#obj", else OFF (any variant: COFF, NOFF, STCOFF, 4OFF, nOFF, binary); it is copied into a
+// Polyhedron_3 for half of the inputs; its last byte also
 // picks the options (mesh type, repair and triangulation, number of rings, target number of
 // segments, removed faces), so that the mutator explores them too.
 // A finding is a sanitizer report, a crash, or a broken contract, reported by abort():
@@ -200,14 +202,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ms::Mesh_read_options options;
   options.repair = (knob & 0x10) != 0;
   options.triangulate = (knob & 0x20) != 0;
+  // The format, as the programs take it from the extension, from the first bytes here, so that
+  // a mutation can move an input from one reader to another.
+  const std::string extension = bytes.rfind("ply", 0) == 0                                    ? ".ply"
+                                : bytes.rfind("solid", 0) == 0 || bytes.rfind("STLB", 0) == 0 ? ".stl"
+                                : bytes.rfind("v ", 0) == 0 || bytes.rfind("#obj", 0) == 0    ? ".obj"
+                                                                                              : ".off";
+  const std::string name = "fuzz" + extension;
   Surface_mesh sm;
   try
   {
-    ms::read_OFF_checked(bytes, "fuzz.off", sm, options);
+    // the knob byte is not the file's, but OFF inputs have always kept it (the corpus relies on it)
+    ms::internal::read_bytes_checked(extension == ".off" ? bytes : bytes.substr(0, bytes.size() - 1), extension, name,
+                                     sm, options);
   }
   catch(const ms::Mesh_read_error& e)
   {
-    require(std::string(e.what()).rfind("fuzz.off: ", 0) == 0, "refusal without the file name");
+    require(std::string(e.what()).rfind(name + ": ", 0) == 0, "refusal without the file name");
     require(sm.is_empty(), "mesh not empty after a refusal");
     return 0;
   }

@@ -292,6 +292,45 @@ bseed binary_noff NOFF "$four$four$zero$zero$zero$zero$zero$zero$one$one$zero$ze
 bseed binary_4off 4OFF "$four$four$zero$zero$zero$zero$two$two$zero$zero$two$zero$two$zero$two$zero$zero$two$two$faces"
 bseed binary_ndim nOFF "$three$four$four$zero$zero$zero$zero$one$zero$zero$zero$one$zero$zero$zero$one$faces"
 
+# PLY, OBJ and STL (the fuzzer picks the reader from the first bytes: "ply", "v " or "#obj",
+# "solid" or "STLB"), valid and as issue 25's hostile files, which are regression tests in
+# test_read_mesh too. Binary ones written with printf (little-endian floats: 1.0 is \0\0\200\77).
+fseed() # name, printf format of the whole file
+{
+  for knob in A E Z q; do
+    { printf "$2"; printf '%s' "$knob"; } > "$dir/$1_$(printf '%s' "$knob" | od -An -tx1 | tr -d ' \n')"
+  done
+}
+ply_ascii='ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n'
+tet_points='0 0 0\n1 0 0\n0 1 0\n0 0 1\n'
+tet_lists='3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n'
+fseed ply_tetrahedron "$ply_ascii$tet_points$tet_lists"
+fseed ply_index_out_of_range "${ply_ascii}${tet_points}3 0 2 1\n3 0 1 1000000\n3 1 2 3\n3 0 3 2\n"
+fseed ply_negative_index "${ply_ascii}${tet_points}3 0 2 1\n3 0 1 -1\n3 1 2 3\n3 0 3 2\n"
+fseed ply_propertyless 'ply\nformat ascii 1.0\nelement junk 9223372036854775807\nend_header\n'
+fseed ply_announced 'ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n'
+lz='\0\0\0\0'; l1='\0\0\200\77'; li0='\0\0\0\0'; li1='\1\0\0\0'; li2='\2\0\0\0'; li3='\3\0\0\0'
+ply_binary='ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n'
+bin_points="$lz$lz$lz$l1$lz$lz$lz$l1$lz$lz$lz$l1"
+bin_faces="\3$li0$li2$li1\3$li0$li1$li3\3$li1$li2$li3\3$li0$li3$li2"
+fseed ply_binary "$ply_binary$bin_points$bin_faces"
+fseed ply_binary_nan "$ply_binary$lz$lz$lz$l1\0\0\300\177$lz$lz$l1$lz$lz$lz$l1$bin_faces"
+fseed ply_binary_list_count "${ply_binary/uchar/uint}$bin_points\0\341\365\5"
+obj_points='v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n'
+fseed obj_tetrahedron "${obj_points}f 1 3 2\nf 1 2 4\nf -3/1/1 -2//1 -1\nf 1 4 3\n"
+fseed obj_index_zero "${obj_points}f 0 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"
+fseed obj_index_past "${obj_points}f 1 3 2\nf 1 2 5\nf 2 3 4\nf 1 4 3\n"
+fseed obj_relative_first 'v 0 0 0\nf -3 -2 -1\nv 1 0 0\nv 0 1 0\n'
+fseed obj_quads '#obj\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n'
+stl_facet() { printf 'facet normal 0 0 1\nouter loop\nvertex %s\nvertex %s\nvertex %s\nendloop\nendfacet\n' "$1" "$2" "$3"; }
+fseed stl_ascii "solid t\n$(stl_facet '0 0 0' '0 1 0' '1 0 0')\n$(stl_facet '0 0 0' '1 0 0' '0 0 1')\n$(stl_facet '1 0 0' '0 1 0' '0 0 1')\n$(stl_facet '0 0 0' '0 0 1' '0 1 0')\nendsolid t\n"
+stl_header="STLB$(printf '%076d' 0)"
+tri() { printf '%s' "$lz$lz$l1$1$2$3\0\0"; }
+p0="$lz$lz$lz"; p1="$l1$lz$lz"; p2="$lz$l1$lz"; p3="$lz$lz$l1"
+fseed stl_binary "$stl_header\4\0\0\0$(tri "$p0" "$p2" "$p1")$(tri "$p0" "$p1" "$p3")$(tri "$p1" "$p2" "$p3")$(tri "$p0" "$p3" "$p2")"
+fseed stl_binary_nan "$stl_header\4\0\0\0$(tri "$p0" "$p2" "$p1")$(tri "$p0" "$p1" "$lz\0\0\300\177$l1")$(tri "$p1" "$p2" "$p3")$(tri "$p0" "$p3" "$p2")"
+fseed stl_short 'STLB'
+
 # A .seg-like input: the pipeline also reads the bytes as a .seg file.
 printf '0\n1\n1\n0\n' > "$dir/seg_like.off"
 echo "$(ls "$dir" | wc -l) seeds in $dir"
