@@ -11,6 +11,7 @@ mesh_saliency_program(pipeline_scaling pipeline_scaling.cpp)
 mesh_saliency_program(vertex_saliency_speed vertex_saliency_speed.cpp)
 mesh_saliency_program(saliency_tuning saliency_tuning.cpp)
 mesh_saliency_program(make_test_model STANDALONE make_test_model.cpp)
+mesh_saliency_program(worst_case_scaling worst_case_scaling.cpp)
 
 # Smoke test, no benchmark data needed: segment a generated tetrahedron with
 # every available cheap method, then evaluate the result against itself.

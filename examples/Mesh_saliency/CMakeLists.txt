@@ -17,3 +17,13 @@ endfunction()
 mesh_saliency_example(vertex_saliency_example)
 mesh_saliency_example(segmentation_example)
 mesh_saliency_example(segmentation_hierarchy_example 4)
+
+# The programs on hostile files and output paths: refused with a message, nothing changed.
+if(TARGET psb_benchmark)
+  set(_psb "-DPSB=$<TARGET_FILE:psb_benchmark>")
+endif()
+add_test(NAME examples_refuse_hostile_paths
+         COMMAND ${CMAKE_COMMAND} "-DSEGMENTATION=$<TARGET_FILE:segmentation_example>"
+                 "-DSALIENCY=$<TARGET_FILE:vertex_saliency_example>" "-DHIERARCHY=$<TARGET_FILE:segmentation_hierarchy_example>"
+                 ${_psb} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile_paths"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/../../test/programs/hostile_paths.cmake")

@@ -178,6 +178,9 @@ BOOST_AUTO_TEST_CASE(outputs_that_are_inputs_are_refused)
                         ms::File_write_error, [&](const ms::File_write_error& e) {
                           return message_starts(e, folder.path("./a.seg") + ": is also the output " + folder.path("a.seg"));
                         });
+  // relative paths of files that do not exist yet (weakly_canonical() alone leaves "a" relative)
+  BOOST_CHECK_THROW(ms::check_output_paths({}, {"mesh_saliency_no_such_file.seg", "./mesh_saliency_no_such_file.seg"}),
+                    ms::File_write_error);
   BOOST_CHECK_NO_THROW(ms::check_output_paths({input}, {folder.path("a.seg"), folder.path("b.ply")}));
   BOOST_CHECK_EQUAL(content(input), "mesh");
 }

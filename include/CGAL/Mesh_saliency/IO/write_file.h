@@ -50,7 +50,8 @@ inline void check_output_paths(const std::vector<std::string>& inputs, const std
   namespace fs = std::filesystem;
   auto same = [](const std::string& a, const std::string& b) {
     std::error_code e1, e2, e3;
-    if(fs::weakly_canonical(a, e1) == fs::weakly_canonical(b, e2) && !e1 && !e2)
+    // absolute first: a relative path with no existing part would stay relative
+    if(fs::weakly_canonical(fs::absolute(a, e1), e1) == fs::weakly_canonical(fs::absolute(b, e2), e2) && !e1 && !e2)
       return true;
     return fs::equivalent(a, b, e3) && !e3;
   };
