@@ -8,7 +8,7 @@
 // programs' path: the file written, read and checked (read_polygon_mesh_checked()), repaired,
 // then the vertex saliency and the segmentation.
 // - strip: a nearly collinear zigzag triangle strip (vertex i at (i 1e-3, 1e-9 (i mod 2), 0)),
-//   as a binary PLY: one vertex in seven a salient feature, which made the opposite-feature
+//   as a binary PLY: one vertex in 18 a salient feature, which made the opposite-feature
 //   search quadratic;
 // - pinched: one OFF polygon through the same 3 points again and again, which CGAL's repair
 //   (split_pinched_polygons_in_polygon_soup) splits in quadratic time.

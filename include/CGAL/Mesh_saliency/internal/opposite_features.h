@@ -25,7 +25,7 @@ namespace internal {
 // Ties go to the first pair in the order of `features`.
 // \pre `features` is not empty.
 // The search is quadratic: with more than `maximum_opposite_candidates` features (a rough or
-// zigzag surface can make a local maximum of one vertex in seven), only that many of the most
+// zigzag surface can make local maxima of one vertex in 18), only that many of the most
 // salient take part, so that a call costs O(m) plus a constant (a zigzag triangle strip of 1M
 // vertices has 54,817 features, and took more than 120 s). The development split's 190 models
 // have at most 482 features, so none of their results depends on it.
