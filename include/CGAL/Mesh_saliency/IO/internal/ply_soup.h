@@ -357,7 +357,8 @@ private:
       double value;
       if(!parse_double(begin, end, value))
         throw Soup_error(at_line() + shown_token(begin, end) + " is not a number (" + what.str() + ")");
-      return value;
+      // a float property holds a float, as in a binary file and in CGAL's reader
+      return t == FLOAT32 ? double(float(value)) : value;
     }
     static const double lowest[] = {-128, 0, -32768, 0, -2147483648.0, 0};
     static const double highest[] = {127, 255, 32767, 65535, 2147483647.0, 4294967295.0};
