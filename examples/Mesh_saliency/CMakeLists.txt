@@ -26,4 +26,4 @@ add_test(NAME examples_refuse_hostile_paths
          COMMAND ${CMAKE_COMMAND} "-DSEGMENTATION=$<TARGET_FILE:segmentation_example>"
                  "-DSALIENCY=$<TARGET_FILE:vertex_saliency_example>" "-DHIERARCHY=$<TARGET_FILE:segmentation_hierarchy_example>"
                  ${_psb} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile_paths"
-                 -P "${CMAKE_CURRENT_SOURCE_DIR}/../../test/programs/hostile_paths.cmake")
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/hostile_paths.cmake")
