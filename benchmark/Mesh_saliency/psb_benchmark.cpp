@@ -237,6 +237,9 @@ int segment(const Arguments& args)
     psb::parse_saliency_overrides(args.get("--set", ""));
   if(target > 0 && !method.takes_target)
     throw Usage_error("method '" + method.name + "' does not take --segments");
+  const std::filesystem::path out_folder = std::filesystem::path(args.positional()[1]).parent_path();
+  if(!out_folder.empty())
+    std::filesystem::create_directories(out_folder); // as before: the .seg's folder is made
   MS::check_output_paths({args.positional()[0]}, {args.positional()[1]});
   const Mesh m = read_mesh(args.positional()[0]);
   std::vector<std::size_t> ids;

@@ -181,6 +181,13 @@ BOOST_AUTO_TEST_CASE(outputs_that_are_inputs_are_refused)
   // relative paths of files that do not exist yet (weakly_canonical() alone leaves "a" relative)
   BOOST_CHECK_THROW(ms::check_output_paths({}, {"mesh_saliency_no_such_file.seg", "./mesh_saliency_no_such_file.seg"}),
                     ms::File_write_error);
+  // what write_file_checked() would refuse is refused before anything is computed
+  BOOST_CHECK_EXCEPTION(ms::check_output_paths({input}, {folder.path("a.seg"), folder.path("none/b.seg")}),
+                        ms::File_write_error, [&](const ms::File_write_error& e) {
+                          return message_starts(e, folder.path("none/b.seg") + ": no folder ");
+                        });
+  BOOST_CHECK_EXCEPTION(ms::check_output_paths({input}, {"/dev/null"}), ms::File_write_error,
+                        [&](const ms::File_write_error& e) { return message_starts(e, "/dev/null: not a regular file"); });
   BOOST_CHECK_NO_THROW(ms::check_output_paths({input}, {folder.path("a.seg"), folder.path("b.ply")}));
   BOOST_CHECK_EQUAL(content(input), "mesh");
 }

@@ -36,14 +36,41 @@ public:
   /// \endcond
 };
 
+namespace internal {
+
+// The file that writing `path` replaces: `path`, or the target of the symbolic link `path`; the
+// reason to refuse it when it is not a regular file or its folder does not exist.
+inline std::filesystem::path output_target(const std::string& path)
+{
+  namespace fs = std::filesystem;
+  std::error_code error;
+  fs::path target = path;
+  if(fs::is_symlink(fs::symlink_status(target, error)))
+  {
+    target = fs::canonical(target, error);
+    if(error)
+      throw File_write_error(path + ": a symbolic link to nothing, refused");
+  }
+  const fs::file_status status = fs::status(target, error);
+  if(fs::exists(status) && !fs::is_regular_file(status))
+    throw File_write_error(path + ": not a regular file (a directory, a device, a FIFO or a socket), refused");
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if(!fs::is_directory(folder, error))
+    throw File_write_error(path + ": no folder " + folder.string());
+  return target;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgMeshSaliencyRef
 
   checks that no output path names an input file or the same file as another output path
-  (through `.`, `..`, symbolic links or hard links), so that a program given such paths stops
-  before it writes anything.
+  (through `.`, `..`, symbolic links or hard links), and that `write_file_checked()` would not
+  refuse an output (not a regular file, a missing folder), so that a program given such paths
+  stops before it computes or writes anything.
 
-  \throws File_write_error naming the two paths
+  \throws File_write_error naming the path and the problem
 */
 inline void check_output_paths(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs)
 {
@@ -57,6 +84,7 @@ inline void check_output_paths(const std::vector<std::string>& inputs, const std
   };
   for(std::size_t i = 0; i < outputs.size(); ++i)
   {
+    internal::output_target(outputs[i]);
     for(const std::string& input : inputs)
       if(same(outputs[i], input))
         throw File_write_error(outputs[i] + ": is the input file " + input + ", refused (it would be overwritten)");
@@ -89,20 +117,9 @@ inline void write_file_checked(const std::string& path, const std::function<bool
 {
   namespace fs = std::filesystem;
   std::error_code error;
-  fs::path target = path;
-  if(fs::is_symlink(fs::symlink_status(target, error)))
-  {
-    target = fs::canonical(target, error);
-    if(error)
-      throw File_write_error(path + ": a symbolic link to nothing, refused");
-  }
-  const fs::file_status status = fs::status(target, error);
-  const bool existed = fs::exists(status);
-  if(existed && !fs::is_regular_file(status))
-    throw File_write_error(path + ": not a regular file (a directory, a device, a FIFO or a socket), refused");
+  const fs::path target = internal::output_target(path);
+  const bool existed = fs::exists(target, error);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if(!fs::is_directory(folder, error))
-    throw File_write_error(path + ": no folder " + folder.string());
   // unique enough between programs writing the same file at once: the clock's ticks and a count
   static unsigned counter = 0;
   const fs::path temporary =
