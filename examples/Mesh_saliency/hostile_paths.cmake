@@ -39,6 +39,19 @@ if(PSB)
   expect("null.seg: not a regular file" "${PSB}" segment in.off null.seg --method none)
 endif()
 
+# Extreme scales: a result, no NaN in what the programs print.
+file(WRITE "${WORK}/huge.off" "OFF\n4 4 0\n0 0 0\n1e300 0 0\n0 1e300 0\n0 0 1e300\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
+file(WRITE "${WORK}/tiny.off" "OFF\n4 4 0\n0 0 0\n1e-300 0 0\n0 1e-300 0\n0 0 1e-300\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
+foreach(mesh huge.off tiny.off)
+  foreach(program "${SEGMENTATION}" "${SALIENCY}")
+    execute_process(COMMAND "${program}" ${mesh} x.ply WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE status
+                    OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+    if(NOT status EQUAL 0 OR "${out}${err}" MATCHES "nan|inf")
+      message(FATAL_ERROR "${program} ${mesh}: status ${status}\n${out}${err}")
+    endif()
+  endforeach()
+endforeach()
+
 file(READ "${WORK}/in.off" after)
 if(NOT after STREQUAL tetrahedron)
   message(FATAL_ERROR "in.off was changed")

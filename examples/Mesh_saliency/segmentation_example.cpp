@@ -17,6 +17,7 @@
 #include <CGAL/Mesh_saliency/seg_io.h>
 #include <CGAL/Mesh_saliency/shapes.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -90,11 +91,16 @@ int main(int argc, char* argv[])
       put(vertex_colors, v, ms::saliency_to_color(get(saliency, v)));
     write_ply(saliency_ply);
 
+    // The areas overflow (or underflow) where coordinates pass about 1e154 (or 1e-162); the
+    // segmentation does not, it rescales. Then the share of the faces is given instead.
     const double total = CGAL::Polygon_mesh_processing::area(mesh);
+    const bool by_area = std::isfinite(total) && total > 0;
     std::cout << "faces:    " << num_faces(mesh) << "\n"
               << "segments: " << count << "\n";
     for(std::size_t s = 0; s < count; ++s)
-      std::cout << "  segment " << s << ": " << faces_in[s] << " faces, " << 100.0 * area[s] / total << "% of the area\n";
+      std::cout << "  segment " << s << ": " << faces_in[s] << " faces, "
+                << (by_area ? 100.0 * area[s] / total : 100.0 * double(faces_in[s]) / double(num_faces(mesh)))
+                << (by_area ? "% of the area\n" : "% of the faces\n");
     std::cout << "time:     " << timer.time() << " s (saliency and segmentation)\n"
               << "written:  " << ply << " (one colour per segment), " << seg << ", "
               << saliency_ply << " (saliency: red = most salient, blue = least)\n";

@@ -18,6 +18,7 @@
 
 #include <CGAL/Mesh_saliency/IO/internal/soup_parsing.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -265,8 +266,8 @@ private:
         if(n > (bytes_left() + (ascii_ ? 1 : 0)) / (ascii_ ? 2 : size_of(q.type)))
           throw Soup_error(what.str() + ": a list of " + std::to_string(n) + " values, more than the " +
                            std::to_string(bytes_left()) + " bytes left hold");
-        if(q.role == INDICES)
-          polygon.reserve(std::size_t(n));
+        if(q.role == INDICES) // the values are not seen yet: the vector grows with them past that
+          polygon.reserve(std::size_t((std::min)(n, std::uint64_t(1024))));
         for(std::uint64_t k = 0; k < n; ++k)
         {
           const double index = scalar(q.type, what);
