@@ -82,7 +82,9 @@ endif()
 option(MESH_SALIENCY_PRECOMPILED_HEADERS
        "Compile the headers shared by the programs, the pipeline's core and the templates they instantiate alike, once" ON)
 if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
-  add_library(mesh_saliency_pch OBJECT "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_core.cpp"
+  # EXCLUDE_FROM_ALL: built for the programs that use it only, not for a project that takes the
+  # package with add_subdirectory() and the four MESH_SALIENCY_BUILD_* options off.
+  add_library(mesh_saliency_pch OBJECT EXCLUDE_FROM_ALL "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_core.cpp"
                                        "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp")
   target_link_libraries(mesh_saliency_pch PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
   target_compile_definitions(mesh_saliency_pch PUBLIC CGAL_MESH_SALIENCY_COMPILED_CORE)
