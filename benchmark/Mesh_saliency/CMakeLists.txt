@@ -66,6 +66,25 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
     PASS_REGULAR_EXPRESSION "\n1,Human,none,ok,8,2,0,1,[^\n]*\n1,Human,saliency,ok,8,2,0,[1-8],[^\n]*\n2,Human,none,error,0,0,[^\n]*model not loaded: [^\n]*cannot read the mesh[^\n]*\n2,Human,saliency,error[^\n]*\n3,Human,none,error,[^\n]*not a triangle mesh[^\n]*\n3,Human,saliency,error[^\n]*\n4,Human,none,ok,8,1,[^\n]*\n4,Human,saliency,ok,8,1,[^\n]*\n5,Human,none,error,[^\n]*no such file[^\n]*\n5,Human,saliency,error[^\n]*\n$")
 endif()
 
+# `run --perturb`: the octahedron subdivided once (32 faces, its two human segmentations carried
+# along) and roughened, the same with the same seed (the two perturbed meshes are compared).
+if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
+  foreach(_run a b)
+    add_test(NAME psb_benchmark_perturb_${_run}
+             COMMAND psb_benchmark run --data "${_psb_broken}/data" --ids 1 --methods none,saliency
+                     --perturb loop=1,noise=0.1 --seed 7 --out "${_psb_broken}/perturb_${_run}")
+    set_tests_properties(psb_benchmark_perturb_${_run} PROPERTIES FIXTURES_SETUP psb_perturb
+                         PASS_REGULAR_EXPRESSION "Problems: 0 in 0 of 1 models\\.")
+  endforeach()
+  add_test(NAME psb_benchmark_perturb_csv COMMAND ${CMAKE_COMMAND} -E cat "${_psb_broken}/perturb_a/results.csv")
+  set_tests_properties(psb_benchmark_perturb_csv PROPERTIES FIXTURES_REQUIRED psb_perturb
+                       PASS_REGULAR_EXPRESSION "\n1,Human,none,ok,32,2,0,1,[^\n]*\n1,Human,saliency,ok,32,2,")
+  add_test(NAME psb_benchmark_perturb_reproducible
+           COMMAND ${CMAKE_COMMAND} -E compare_files "${_psb_broken}/perturb_a/perturbed/1.off"
+                   "${_psb_broken}/perturb_b/perturbed/1.off")
+  set_tests_properties(psb_benchmark_perturb_reproducible PROPERTIES FIXTURES_REQUIRED psb_perturb)
+endif()
+
 # `run` with a time limit: model 1 is small, model 2 a generated sphere with limbs of 327,680
 # faces, far too large for one second. Each model and method runs in a child process of its
 # own; the child of model 2 is stopped, its rows say timeout and the limit, it is counted with

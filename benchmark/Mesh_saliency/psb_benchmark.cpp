@@ -11,6 +11,7 @@
 #include "psb_folds.h"
 #include "psb_isolation.h"
 #include "psb_methods.h"
+#include "psb_perturbation.h"
 #include "psb_report.h"
 #include "psb_timing.h"
 
@@ -48,11 +49,13 @@ const char* const usage_text =
   "                        [--set NAME=VALUE,...]\n"
   "  psb_benchmark run --data DIR [--ids 1-5,21,...] [--methods saliency,sdf,sdf-k,none]\n"
   "                    [--jobs N] [--out DIR] [--set NAME=VALUE,...] [--timeout SECONDS]\n"
-  "                    [--memory MB]\n"
-  "  psb_benchmark human --data DIR [--ids ...] [--jobs N] [--out DIR]\n"
+  "                    [--memory MB] [--perturb STEP,...] [--seed N]\n"
+  "  psb_benchmark human --data DIR [--ids ...] [--jobs N] [--out DIR] [--perturb STEP,...]\n"
+  "                      [--seed N]\n"
   "  psb_benchmark folds --data DIR [--ids ...] [--methods saliency,saliency-k]\n"
   "                      [--candidates 'SET;SET;...'] [--metric ri] [--jobs N] [--out DIR]\n"
   "                      [--set NAME=VALUE,...] [--timeout SECONDS] [--memory MB]\n"
+  "                      [--perturb STEP,...] [--seed N]\n"
   "\n"
   "DIR is the benchmark's data/ folder: off/N.off, seg/N/N_k.seg or seg/Benchmark/N/N_k.seg,\n"
   "nseg_by_model.txt. A method name with -k (run only) gets the number of segments of\n"
@@ -63,7 +66,14 @@ const char* const usage_text =
   "--memory MB (default 0 = no limit); a child that crashes or is stopped is a row of\n"
   "results.csv with status crashed or timeout. folds runs every candidate (a --set list;\n"
   "'defaults' for none) and, for each of the five folds, scores on the fold the candidate best\n"
-  "on the other four. Exit status: 0 done, 1 error, 2 bad command line.\n";
+  "on the other four. --perturb (run, folds, human) changes every model before it is segmented,\n"
+  "reproducibly from --seed (default 1), in the order given: noise=S moves each vertex along\n"
+  "its normal by a Gaussian of deviation S x the mean edge length, noise_bbox=S the same with\n"
+  "S x the bounding box's diagonal, remesh=F remeshes isotropically to F x the mean edge\n"
+  "length, loop=N subdivides N times; the human segmentations are carried to new faces by\n"
+  "the closest point on the original surface, and the perturbed meshes are written to\n"
+  "OUT/perturbed/N.off (the .seg files are in their face order). Exit status: 0 done, 1 error,\n"
+  "2 bad command line.\n";
 
 struct Usage_error : std::runtime_error
 {
@@ -323,21 +333,25 @@ Loaded_model load_model(const psb::Dataset& data, int model, Model_result& r)
 {
   Loaded_model l;
   l.mesh = std::make_unique<Mesh>(read_mesh(data.mesh_path(model).string()));
-  r.faces = num_faces(*l.mesh);
-  l.evaluator = std::make_unique<MS::Segmentation_evaluator>(*l.mesh);
   const auto paths = data.human_segmentations(model);
   if(paths.empty())
     throw std::runtime_error("no human segmentation found for model " + std::to_string(model));
+  std::vector<std::vector<std::size_t>> human_ids; // by face index
   for(const auto& p : paths)
     try
     {
-      l.humans.push_back(
-        l.evaluator->segmentation(ids_by_face_index(*l.mesh, MS::read_seg(p.string(), r.faces))));
+      human_ids.push_back(ids_by_face_index(*l.mesh, MS::read_seg(p.string(), num_faces(*l.mesh))));
     }
     catch(const std::exception& e)
     {
       r.problems.push_back(std::string("skipped ") + e.what());
     }
+  // --perturb: the model as a scan or a remesh would give it, its human segmentations carried along
+  psb::perturb(psb::perturbation(), model, *l.mesh, human_ids);
+  r.faces = num_faces(*l.mesh);
+  l.evaluator = std::make_unique<MS::Segmentation_evaluator>(*l.mesh);
+  for(const auto& ids : human_ids)
+    l.humans.push_back(l.evaluator->segmentation(ids));
   r.humans = l.humans.size();
   if(l.humans.empty())
     throw std::runtime_error("no valid human segmentation for model " + std::to_string(model));
@@ -363,6 +377,11 @@ void run_model(const psb::Dataset& data, int model, const std::vector<Run_method
     return;
   }
   r.load_problems = r.problems.size();
+  if(!psb::perturbation().steps.empty())
+    psb::write_file_atomically(out / "perturbed" / (std::to_string(model) + ".off"), [&](std::ostream& o) {
+      o.precision(17);
+      CGAL::IO::write_OFF(o, *l.mesh);
+    });
   r.ok = true;
   for(std::size_t i = 0; i < methods.size(); ++i)
   {
@@ -649,6 +668,25 @@ void write_results_csv(const std::filesystem::path& path, const std::vector<Run_
   });
 }
 
+// --perturb and --seed, for the models run next.
+void set_perturbation(const Arguments& args)
+{
+  if(!args.has("--perturb"))
+  {
+    if(args.has("--seed"))
+      throw Usage_error("--seed goes with --perturb");
+    return;
+  }
+  try
+  {
+    psb::perturbation() = psb::parse_perturbation(args.get("--perturb", ""), args.get_count("--seed", 1, 0));
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw Usage_error(e.what());
+  }
+}
+
 int run(const Arguments& args, const std::string& command)
 {
   if(!args.positional().empty())
@@ -663,6 +701,7 @@ int run(const Arguments& args, const std::string& command)
     psb::parse_saliency_overrides(args.get("--set", ""));
   const double timeout = double(args.get_count("--timeout", 600, 0));
   const std::size_t memory_mb = args.get_count("--memory", 0, 0);
+  set_perturbation(args);
   const std::vector<int> models = selected_models(data, args);
 
   const double wall0 = psb::wall_seconds();
@@ -807,6 +846,7 @@ int human(const Arguments& args, const std::string& command)
     throw Usage_error("human needs --data DIR");
   const psb::Dataset data(args.get("--data", ""));
   const std::size_t jobs = args.get_count("--jobs", 1, 1);
+  set_perturbation(args); // people's agreement on the perturbed faces
   const std::vector<int> models = selected_models(data, args);
 
   const double wall0 = psb::wall_seconds();
@@ -903,6 +943,7 @@ int folds(const Arguments& args, const std::string& command)
   const std::string base = args.get("--set", "");
   const double timeout = double(args.get_count("--timeout", 600, 0));
   const std::size_t memory_mb = args.get_count("--memory", 0, 0);
+  set_perturbation(args);
   const std::vector<int> models = selected_models(data, args);
   for(const std::string& c : candidates) // reject a bad candidate before any work
   {
@@ -1134,13 +1175,15 @@ int main(int argc, char** argv)
     if(command == "segment")
       return segment(Arguments(argc, argv, 2, {"--method", "--segments", "--set"}));
     if(command == "run")
-      return run(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--jobs", "--out", "--set", "--timeout", "--memory"}),
+      return run(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--jobs", "--out", "--set", "--timeout", "--memory",
+                                           "--perturb", "--seed"}),
                  command_line(argc, argv));
     if(command == "human")
-      return human(Arguments(argc, argv, 2, {"--data", "--ids", "--jobs", "--out"}), command_line(argc, argv));
+      return human(Arguments(argc, argv, 2, {"--data", "--ids", "--jobs", "--out", "--perturb", "--seed"}),
+                   command_line(argc, argv));
     if(command == "folds")
       return folds(Arguments(argc, argv, 2, {"--data", "--ids", "--methods", "--candidates", "--metric", "--jobs",
-                                             "--out", "--set", "--timeout", "--memory"}),
+                                             "--out", "--set", "--timeout", "--memory", "--perturb", "--seed"}),
                    command_line(argc, argv));
     if(command == "--help" || command == "-h" || command == "help")
     {
