@@ -508,7 +508,12 @@ BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
     {{"points.obj", obj3}, "vertices but no faces, nothing to segment"},
     {{"oor.ts", "GOCAD TSurf 1\nTFACE\nVRTX 1 0 0 0\nVRTX 2 1 0 0\nVRTX 3 0 1 0\nTRGL 1 2 1000000\nEND\n"},
      "the format '.ts' is not read"},
-    {{"no_extension", "OFF\n"}, "the format (no extension) is not read"}};
+    {{"no_extension", "OFF\n"}, "the format (no extension) is not read"},
+    // found by the fuzzer in CI: a pentagon with two pairs of coincident corners failed a
+    // precondition of CGAL's constrained triangulation in triangulate_faces()
+    {{"coincident.obj", "#obj0 0\nv 1 0 0\nv 0 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv  4 1 5 8\n]\nv 0 0 0\nv 1 0 0\n"
+                        "v 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 0 1\nf 1 4 3 2 8\n"},
+     "its non-triangular faces cannot be triangulated: face 0 (counted from 0) has two corners at the same point"}};
   for(const auto& [file, expected] : cases)
   {
     const std::string path = scratch.file(file.first, file.second);
@@ -533,6 +538,43 @@ BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
     BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(path, m), ms::Mesh_read_error, [&](const ms::Mesh_read_error& e) {
       return std::string(e.what()) == path + ": not a regular file (a directory, a device or a FIFO), not read";
     });
+  }
+}
+
+// Found by the fuzzer: CGAL 5.5's triangulate_faces() returns true and leaves faces that are not
+// triangles, or cuts a non-planar pentagon into triangles whose halfedges do not link up (the
+// saliency then circulated without end). Refused with a message; a CGAL that triangulates them
+// must give a valid triangle mesh.
+BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
+{
+  const Scratch_folder scratch("mesh_saliency_test_triangulation");
+  const std::vector<std::pair<std::pair<std::string, std::string>, std::string>> cases = {
+    {{"left.obj", std::string("#obj\nv 0 0 0\nv)1 0 0\n$v \xb4 0 1 0\nv 0 0 1\nv\x18") +
+                    "1 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 11\nv 1 1 1\nv 0 1 1\nf 1 4 3 2\n"
+                    "f 5 6 7 8\nf 1 2 6 5\nf 1 3 7\nv 0 0 0\nv)1 0 0\n$v \xb4 0 1 0\nv 0 0 1\nv\x18" +
+                    "1 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 11\nv 1 1 1\nv 0 1 1\nf 1 4 3 2\n"
+                    "f 5 6 7 8\nf 1 2 6 5\nf 1 3 7 6\nf 5 4 8 7\nf 4 1 5 8 6\nf 5 4 8 7\nf 4 1 5 8\n"},
+     "its non-triangular faces cannot be triangulated (degenerate faces)"},
+    {{"pentagon.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4 6 7 8\n"
+                      "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"},
+     "its non-triangular faces cannot be triangulated (degenerate faces)"}};
+  for(const auto& [file, expected] : cases)
+  {
+    const std::string path = scratch.file(file.first, file.second);
+    BOOST_TEST_INFO("file " << file.first);
+    Mesh m;
+    ms::Mesh_read_options both;
+    both.repair = both.triangulate = true;
+    try
+    {
+      ms::read_polygon_mesh_checked(path, m, both);
+      BOOST_CHECK(CGAL::is_triangle_mesh(m) && CGAL::is_valid_polygon_mesh(m));
+    }
+    catch(const ms::Mesh_read_error& e)
+    {
+      BOOST_CHECK_EQUAL(std::string(e.what()), path + ": " + expected);
+      BOOST_CHECK(m.is_empty());
+    }
   }
 }
 

@@ -17,6 +17,7 @@
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <iterator>
 #include <stdexcept>
@@ -137,10 +138,42 @@ std::vector<std::string> read_and_repair(PolygonMesh& g, const std::string& name
   }
   if(triangulate && !CGAL::is_triangle_mesh(g))
   {
-    std::size_t polygonal = 0;
+    // A polygon with two corners at one point fails a precondition of CGAL's constrained
+    // triangulation (found by the fuzzer: an exception, or undefined behaviour where
+    // preconditions are off): refused before, and whatever else CGAL throws is a refusal too.
+    const auto vpm = get(CGAL::vertex_point, g);
+    std::size_t polygonal = 0, index = 0;
+    std::vector<Point> corners;
     for(auto f : faces(g))
-      polygonal += CGAL::halfedges_around_face(halfedge(f, g), g).size() != 3;
-    if(!PMP::triangulate_faces(g))
+    {
+      corners.clear();
+      for(auto v : CGAL::vertices_around_face(halfedge(f, g), g))
+        corners.push_back(get(vpm, v));
+      if(corners.size() != 3)
+      {
+        ++polygonal;
+        std::sort(corners.begin(), corners.end());
+        if(std::adjacent_find(corners.begin(), corners.end()) != corners.end())
+        {
+          CGAL::clear(g);
+          throw Error(name + ": its non-triangular faces cannot be triangulated: face " + std::to_string(index) +
+                      " (counted from 0) has two corners at the same point");
+        }
+      }
+      ++index;
+    }
+    bool triangulated = false;
+    try
+    {
+      // CGAL 5.5 can return true and leave faces that are not triangles, or a mesh whose
+      // halfedges no longer link up (a non-planar pentagon; both found by the fuzzer, the
+      // second made every later circulation endless)
+      triangulated = PMP::triangulate_faces(g) && CGAL::is_triangle_mesh(g) && CGAL::is_valid_polygon_mesh(g);
+    }
+    catch(const std::exception&)
+    {
+    }
+    if(!triangulated)
     {
       CGAL::clear(g);
       throw Error(name + ": its non-triangular faces cannot be triangulated (degenerate faces)");
