@@ -18,7 +18,7 @@ option(REPRODUCERS_SANITIZE "ASan + UBSan + _GLIBCXX_ASSERTIONS" ON)
 foreach(name coff_colour_past_end stoff_uninitialised_index header_signed_overflow negative_index_cast
              announced_counts
              ply_index_out_of_range gocad_index_out_of_range obj_index_check stl_nan_vertex
-             ply_propertyless_element_hang ply_announced_counts)
+             ply_propertyless_element_hang ply_announced_counts triangulate_faces_invalid)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::CGAL)
   if(REPRODUCERS_SANITIZE)
