@@ -557,7 +557,15 @@ BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
      "its non-triangular faces cannot be triangulated (degenerate faces)"},
     {{"pentagon.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4 6 7 8\n"
                       "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"},
-     "its non-triangular faces cannot be triangulated (degenerate faces)"}};
+     "its non-triangular faces cannot be triangulated (degenerate faces)"},
+    // a polygon flat to a segment: CGAL 5.5 read uninitialised data triangulating it (UBSan)
+    {{"flat.obj",
+                      "#obj\nv 0 0 044444444444444444444444444 0 0 0\n1 0 0 0 0  2 1 1\nv 0 1 1\nf 1 1 1\n"
+                      "v 0 1 1\nTTlistTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTTf 0 4 3 8\n 1 0 0\nv 1 0 0\nv 1 1 0\n"
+                      "v 0 1 0\nv 0 0 15 8\n\n0 5\nv 9 1 1\nv 0 1 1\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\n"
+                      "f 1 3 7 6 1 3 4 5 7\n)f 4 1 5 8\n\nv 0 1 1\nf 1 4 3 2\n8\nf 1 2 6 5\n"
+                      "f 2 3 7 6 1 3 4 5#f01 2 6 5\nf 2 3 7 1 5  1 5 8\n"},
+     "its non-triangular faces cannot be triangulated: face 2 (counted from 0) is flat to a segment (no area)"}};
   for(const auto& [file, expected] : cases)
   {
     const std::string path = scratch.file(file.first, file.second);
