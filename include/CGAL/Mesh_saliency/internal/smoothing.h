@@ -9,8 +9,10 @@
 
 // Taubin's lambda|mu smoothing of the copy the algorithms work on (the user's mesh is not
 // touched): what the saliency and the segmentation then measure is the shape at a coarser scale
-// than the triangles, which noise of the order of the edge length does not reach. Experimental
-// (psb_benchmark --set presmooth=K).
+// than the triangles, which noise of the order of the edge length does not reach. Experimental,
+// used by the benchmark only (psb_benchmark --set presmooth=K, presmooth_roughness=T,
+// presmooth_factor=F, presmooth_where=W; measured in benchmark/README.md, "Noise"): not part
+// of the pipeline's defaults.
 
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 
