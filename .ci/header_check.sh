@@ -12,12 +12,15 @@ cd "$(dirname "$0")/.."
 cgal_include=${1:-/usr/include}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# /usr/include is searched already (as -isystem it would break libstdc++'s #include_next)
+cgal_flags=()
+[ "$cgal_include" != /usr/include ] && cgal_flags=(-isystem "$cgal_include")
 failed=0
 count=0
 for header in $(cd include && find CGAL -name '*.h' | sort); do
   count=$((count + 1))
   printf '#include <%s>\nint main() { return 0; }\n' "$header" > "$work/check.cpp"
-  if ! g++ -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I include -isystem "$cgal_include" "$work/check.cpp" \
+  if ! g++ -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I include "${cgal_flags[@]}" "$work/check.cpp" \
        > "$work/log" 2>&1; then
     echo "FAILED: $header does not compile on its own:" >&2
     head -20 "$work/log" >&2
