@@ -382,6 +382,17 @@ std::string binary_stl(float value = 0)
   return s;
 }
 
+// Files of a test: (name, bytes) and the expected message after "path: ".
+using File_cases = std::vector<std::pair<std::pair<std::string, std::string>, std::string>>;
+
+// What the examples ask for.
+ms::Mesh_read_options repair_and_triangulate()
+{
+  ms::Mesh_read_options options;
+  options.repair = options.triangulate = true;
+  return options;
+}
+
 // The faces of `m` as lists of points, in face order.
 std::vector<std::vector<Kernel::Point_3>> face_points(const Mesh& m)
 {
@@ -468,7 +479,7 @@ BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
   for(int k = 0; k < 9; ++k)
     binary_list += le_float(k == 4 ? 1.f : 0.f);
   binary_list += le32(100000000);
-  const std::vector<std::pair<std::pair<std::string, std::string>, std::string>> cases = {
+  const File_cases cases = {
     {{"oor.ply", ply3 + "3 0 1 1000000\n"}, "face 0 refers to vertex 1000000, but there are 3 vertices"},
     {{"n.ply", ply3 + "3 0 1 3\n"}, "face 0 refers to vertex 3, but there are 3 vertices"},
     {{"neg.ply", ply3 + "3 0 1 -1\n"}, "face 0 has a negative vertex index -1"},
@@ -519,9 +530,7 @@ BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
     const std::string path = scratch.file(file.first, file.second);
     BOOST_TEST_INFO("file " << file.first);
     Mesh m;
-    ms::Mesh_read_options both;
-    both.repair = both.triangulate = true;
-    BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(path, m, both), ms::Mesh_read_error,
+    BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(path, m, repair_and_triangulate()), ms::Mesh_read_error,
                           [&](const ms::Mesh_read_error& e) {
                             BOOST_TEST_INFO("message: " << e.what());
                             return std::string(e.what()).find(path + ": " + expected) == 0;
@@ -548,7 +557,7 @@ BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
 BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
 {
   const Scratch_folder scratch("mesh_saliency_test_triangulation");
-  const std::vector<std::pair<std::pair<std::string, std::string>, std::string>> cases = {
+  const File_cases cases = {
     {{"left.obj", std::string("#obj\nv 0 0 0\nv)1 0 0\n$v \xb4 0 1 0\nv 0 0 1\nv\x18") +
                     "1 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 11\nv 1 1 1\nv 0 1 1\nf 1 4 3 2\n"
                     "f 5 6 7 8\nf 1 2 6 5\nf 1 3 7\nv 0 0 0\nv)1 0 0\n$v \xb4 0 1 0\nv 0 0 1\nv\x18" +
@@ -571,11 +580,9 @@ BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
     const std::string path = scratch.file(file.first, file.second);
     BOOST_TEST_INFO("file " << file.first);
     Mesh m;
-    ms::Mesh_read_options both;
-    both.repair = both.triangulate = true;
     try
     {
-      ms::read_polygon_mesh_checked(path, m, both);
+      ms::read_polygon_mesh_checked(path, m, repair_and_triangulate());
       BOOST_CHECK(CGAL::is_triangle_mesh(m) && CGAL::is_valid_polygon_mesh(m));
     }
     catch(const ms::Mesh_read_error& e)
