@@ -386,7 +386,7 @@ std::string binary_stl(float value = 0)
 using File_cases = std::vector<std::pair<std::pair<std::string, std::string>, std::string>>;
 
 // What the examples ask for.
-ms::Mesh_read_options repair_and_triangulate()
+ms::Mesh_read_options examples_read_options()
 {
   ms::Mesh_read_options options;
   options.repair = options.triangulate = true;
@@ -530,7 +530,7 @@ BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
     const std::string path = scratch.file(file.first, file.second);
     BOOST_TEST_INFO("file " << file.first);
     Mesh m;
-    BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(path, m, repair_and_triangulate()), ms::Mesh_read_error,
+    BOOST_CHECK_EXCEPTION(ms::read_polygon_mesh_checked(path, m, examples_read_options()), ms::Mesh_read_error,
                           [&](const ms::Mesh_read_error& e) {
                             BOOST_TEST_INFO("message: " << e.what());
                             return std::string(e.what()).find(path + ": " + expected) == 0;
@@ -582,7 +582,7 @@ BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
     Mesh m;
     try
     {
-      ms::read_polygon_mesh_checked(path, m, repair_and_triangulate());
+      ms::read_polygon_mesh_checked(path, m, examples_read_options());
       BOOST_CHECK(CGAL::is_triangle_mesh(m) && CGAL::is_valid_polygon_mesh(m));
     }
     catch(const ms::Mesh_read_error& e)
