@@ -551,9 +551,10 @@ BOOST_AUTO_TEST_CASE(hostile_files_are_refused)
 }
 
 // Found by the fuzzer: CGAL 5.5's triangulate_faces() returns true and leaves faces that are not
-// triangles, or cuts a non-planar pentagon into triangles whose halfedges do not link up (the
-// saliency then circulated without end). Refused with a message; a CGAL that triangulates them
-// must give a valid triangle mesh.
+// triangles, cuts a non-planar pentagon into triangles whose halfedges do not link up (the
+// saliency then circulated without end), reads uninitialised data or loops without end.
+// Convex polygons are now cut into fans and only simple ones go to CGAL
+// (IO/internal/triangulate_polygons.h): each file gives a valid triangle mesh or a refusal.
 BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
 {
   const Scratch_folder scratch("mesh_saliency_test_triangulation");
@@ -563,10 +564,10 @@ BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
                     "f 5 6 7 8\nf 1 2 6 5\nf 1 3 7\nv 0 0 0\nv)1 0 0\n$v \xb4 0 1 0\nv 0 0 1\nv\x18" +
                     "1 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 11\nv 1 1 1\nv 0 1 1\nf 1 4 3 2\n"
                     "f 5 6 7 8\nf 1 2 6 5\nf 1 3 7 6\nf 5 4 8 7\nf 4 1 5 8 6\nf 5 4 8 7\nf 4 1 5 8\n"},
-     "its non-triangular faces cannot be triangulated (degenerate faces)"},
+     "its non-triangular faces cannot be triangulated"},
     {{"pentagon.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4 6 7 8\n"
                       "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"},
-     "its non-triangular faces cannot be triangulated (degenerate faces)"},
+     "its non-triangular faces cannot be triangulated"},
     // a polygon flat to a segment: CGAL 5.5 read uninitialised data triangulating it (UBSan)
     {{"flat.obj",
                       "#obj\nv 0 0 044444444444444444444444444 0 0 0\n1 0 0 0 0  2 1 1\nv 0 1 1\nf 1 1 1\n"
@@ -574,7 +575,14 @@ BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
                       "v 0 1 0\nv 0 0 15 8\n\n0 5\nv 9 1 1\nv 0 1 1\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\n"
                       "f 1 3 7 6 1 3 4 5 7\n)f 4 1 5 8\n\nv 0 1 1\nf 1 4 3 2\n8\nf 1 2 6 5\n"
                       "f 2 3 7 6 1 3 4 5#f01 2 6 5\nf 2 3 7 1 5  1 5 8\n"},
-     "its non-triangular faces cannot be triangulated: face 2 (counted from 0) is flat to a segment (no area)"}};
+     "its non-triangular faces cannot be triangulated: face 2 (counted from 0) is flat to a segment (no area)"},
+    // found by the fuzzer in CI: CGAL 5.5's constrained triangulation looped without end on it
+    {{"endless.obj",
+                      "#obj\nvformcta 0 0 0\nr 1 0 00 0 0 2\n20f 4 1 5 8\nq 1 1 0\nv 4 0 2\n0 2 0 \nv0 0 0\n"
+                      "v 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4  6 7 8\nf 1 2 6 5\n"
+                      "f 2 3 7 6\nf 3 8 8 7\nf 4 1 5 8\nq 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\n~ 1 1 1\nv 0 1 1\n"
+                      "f 1 4  6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 3 4 8\n"},
+     "its non-triangular faces cannot be triangulated"}};
   for(const auto& [file, expected] : cases)
   {
     const std::string path = scratch.file(file.first, file.second);
@@ -587,7 +595,8 @@ BOOST_AUTO_TEST_CASE(failed_triangulations_are_refused)
     }
     catch(const ms::Mesh_read_error& e)
     {
-      BOOST_CHECK_EQUAL(std::string(e.what()), path + ": " + expected);
+      BOOST_TEST_INFO("message: " << e.what());
+      BOOST_CHECK(std::string(e.what()).find(path + ": " + expected) == 0);
       BOOST_CHECK(m.is_empty());
     }
   }

@@ -7,6 +7,8 @@
 #ifndef CGAL_MESH_SALIENCY_IO_INTERNAL_READ_STEPS_H
 #define CGAL_MESH_SALIENCY_IO_INTERNAL_READ_STEPS_H
 
+#include <CGAL/Mesh_saliency/IO/internal/triangulate_polygons.h>
+
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
@@ -181,21 +183,11 @@ std::vector<std::string> read_and_repair(PolygonMesh& g, const std::string& name
       }
       ++index;
     }
-    bool triangulated = false;
-    try
-    {
-      // CGAL 5.5 can return true and leave faces that are not triangles, or a mesh whose
-      // halfedges no longer link up (a non-planar pentagon; both found by the fuzzer, the
-      // second made every later circulation endless)
-      triangulated = PMP::triangulate_faces(g) && CGAL::is_triangle_mesh(g) && CGAL::is_valid_polygon_mesh(g);
-    }
-    catch(const std::exception&)
-    {
-    }
-    if(!triangulated)
+    const std::string refused = triangulate_polygons(g);
+    if(!refused.empty())
     {
       CGAL::clear(g);
-      throw Error(name + ": its non-triangular faces cannot be triangulated (degenerate faces)");
+      throw Error(name + ": its non-triangular faces cannot be triangulated: " + refused);
     }
     notes.push_back(std::to_string(polygonal) + " non-triangular faces triangulated");
   }
