@@ -60,7 +60,10 @@ struct Mesh_read_options
   /// if the file is not a valid polygon mesh as it is, read it as a polygon soup, repair and
   /// orient it as `CGAL::Polygon_mesh_processing::IO::read_polygon_mesh()` does
   bool repair = false;
-  /// triangulate the faces that are not triangles
+  /// triangulate the faces that are not triangles: a polygon convex in its plane as a fan, a
+  /// non-convex one of at most 64 corners whose edges do not cross (seen along its normal) with
+  /// `CGAL::Polygon_mesh_processing::triangulate_face()`; a file with any other polygon (with
+  /// coincident corners, without area, crossing itself) is refused
   bool triangulate = false;
 };
 
