@@ -19,8 +19,6 @@
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <iterator>
 #include <stdexcept>
@@ -141,49 +139,8 @@ std::vector<std::string> read_and_repair(PolygonMesh& g, const std::string& name
   }
   if(triangulate && !CGAL::is_triangle_mesh(g))
   {
-    // A polygon with two corners at one point fails a precondition of CGAL's constrained
-    // triangulation (found by the fuzzer: an exception, or undefined behaviour where
-    // preconditions are off): refused before, and whatever else CGAL throws is a refusal too.
-    const auto vpm = get(CGAL::vertex_point, g);
-    std::size_t polygonal = 0, index = 0;
-    std::vector<Point> corners;
-    for(auto f : faces(g))
-    {
-      corners.clear();
-      for(auto v : CGAL::vertices_around_face(halfedge(f, g), g))
-        corners.push_back(get(vpm, v));
-      if(corners.size() != 3)
-      {
-        ++polygonal;
-        // Newell's normal (twice the vector area) against the squared perimeter: a polygon
-        // that is flat to a segment projects to a one-dimensional triangulation, on which
-        // CGAL 5.5 reads uninitialised face data (UBSan, found by the fuzzer)
-        double n[3] = {0, 0, 0}, perimeter = 0;
-        for(std::size_t k = 0; k < corners.size(); ++k)
-        {
-          const Point& a = corners[k];
-          const Point& b = corners[(k + 1) % corners.size()];
-          const double ax = CGAL::to_double(a.x()), ay = CGAL::to_double(a.y()), az = CGAL::to_double(a.z());
-          const double bx = CGAL::to_double(b.x()), by = CGAL::to_double(b.y()), bz = CGAL::to_double(b.z());
-          n[0] += (ay - by) * (az + bz);
-          n[1] += (az - bz) * (ax + bx);
-          n[2] += (ax - bx) * (ay + by);
-          perimeter += std::sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by) + (az - bz) * (az - bz));
-        }
-        const double area2 = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        std::sort(corners.begin(), corners.end());
-        const bool coincident = std::adjacent_find(corners.begin(), corners.end()) != corners.end();
-        if(coincident || !(area2 > 1e-9 * perimeter * perimeter))
-        {
-          CGAL::clear(g);
-          throw Error(name + ": its non-triangular faces cannot be triangulated: face " + std::to_string(index) +
-                      " (counted from 0) " +
-                      (coincident ? "has two corners at the same point" : "is flat to a segment (no area)"));
-        }
-      }
-      ++index;
-    }
-    const std::string refused = triangulate_polygons(g);
+    std::size_t polygonal = 0;
+    const std::string refused = triangulate_polygons(g, polygonal);
     if(!refused.empty())
     {
       CGAL::clear(g);

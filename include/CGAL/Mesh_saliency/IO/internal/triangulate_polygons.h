@@ -11,7 +11,8 @@
 // cannot take: its constrained Delaunay triangulation of a polygon whose projection crosses
 // itself constructs intersection points inexactly, and the fuzzer found it then looping without
 // end, reading uninitialised data, failing a precondition, or leaving halfedges that do not link
-// up. Here a polygon convex in its own plane (Newell's normal) is cut into a fan, in linear time;
+// up. Here a polygon with two corners at one point or without area is refused, one convex in
+// its own plane (Newell's normal) is cut into a fan, in linear time;
 // a non-convex one goes to CGAL's triangulate_face() only when its projection is simple (no two
 // edges meet but at their shared corner, checked in quadratic time, so up to
 // `maximum_checked_corners` corners); any other polygon is refused.
@@ -39,10 +40,12 @@ namespace internal {
 constexpr std::size_t maximum_checked_corners = 64;
 
 // The corners of a polygon projected onto the plane of its Newell normal, counterclockwise seen
-// from the normal's side; empty when the polygon has no area.
+// from the normal's side; empty when the polygon is flat to a segment: its Newell normal (twice
+// its vector area) below 1e-9 of its squared perimeter, on which CGAL 5.5's triangulation reads
+// uninitialised data (UBSan, found by the fuzzer).
 inline std::vector<std::array<double, 2>> projected_corners(const std::vector<std::array<double, 3>>& p)
 {
-  double n[3] = {0, 0, 0};
+  double n[3] = {0, 0, 0}, perimeter = 0;
   for(std::size_t k = 0; k < p.size(); ++k)
   {
     const auto& a = p[k];
@@ -50,9 +53,10 @@ inline std::vector<std::array<double, 2>> projected_corners(const std::vector<st
     n[0] += (a[1] - b[1]) * (a[2] + b[2]);
     n[1] += (a[2] - b[2]) * (a[0] + b[0]);
     n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    perimeter += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
   }
   const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if(!(length > 0) || !std::isfinite(length))
+  if(!(length > 1e-9 * perimeter * perimeter) || !std::isfinite(length))
     return {};
   for(double& c : n)
     c /= length;
@@ -112,8 +116,9 @@ inline bool simple(const std::vector<std::array<double, 2>>& q, double margin)
 
 // Triangulates every face of `g` that is not a triangle as described above; the message of the
 // refusal (naming the face, counted from 0) is empty when every face was triangulated.
+// `number_of_polygons` is set to the number of faces that are not triangles.
 template <class PolygonMesh>
-std::string triangulate_polygons(PolygonMesh& g)
+std::string triangulate_polygons(PolygonMesh& g, std::size_t& number_of_polygons)
 {
   using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
   const auto vpm = get(CGAL::vertex_point, g);
@@ -125,6 +130,7 @@ std::string triangulate_polygons(PolygonMesh& g)
       polygons.emplace_back(f, index);
     ++index;
   }
+  number_of_polygons = polygons.size();
   std::vector<std::array<double, 3>> corners;
   for(const auto& [f, position] : polygons)
   {
@@ -138,11 +144,16 @@ std::string triangulate_polygons(PolygonMesh& g)
         for(int c = 0; c < 3; ++c)
           extent = (std::max)(extent, std::fabs(corners.back()[c] - corners.front()[c]));
     }
+    const std::string which = "face " + std::to_string(position) + " (counted from 0)";
+    // two corners at one point fail a precondition of CGAL's constrained triangulation
+    std::vector<std::array<double, 3>> sorted = corners;
+    std::sort(sorted.begin(), sorted.end());
+    if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      return which + " has two corners at the same point";
     const std::vector<std::array<double, 2>> q = projected_corners(corners);
     const double margin = 1e-12 * extent * extent;
-    const std::string which = "face " + std::to_string(position) + " (counted from 0)";
     if(q.empty())
-      return which + " has no area";
+      return which + " is flat to a segment (no area)";
     if(strictly_convex(q, margin))
     {
       // a fan from the target of h: each split cuts off the triangle after h, whose three
