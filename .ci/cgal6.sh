@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Copyright (c) 2026 The Mesh_saliency authors.
-# This file is part of the Mesh_saliency package for CGAL.
-# SPDX-License-Identifier: GPL-3.0-or-later
 #
-# Author(s): The Mesh_saliency authors
+# This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+#
+# $URL$
+# $Id$
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+#
+# Author(s)     : The Mesh_saliency authors
 #
 # CI: the repository's form of the package against CGAL's current release (6.1.1; Debian 12 has
 # 5.5.1): unpacks the release into build-deps/, then builds the examples and the test programs

@@ -1,6 +1,12 @@
 # Copyright (c) 2026 The Mesh_saliency authors.
-# This file is part of the Mesh_saliency package for CGAL.
-# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+#
+# $URL$
+# $Id$
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+#
+# Author(s)     : The Mesh_saliency authors
 #
 # Sourced by .ci/cgal6.sh and .ci/upstream_tree.sh. unpack_cgal_release FOLDER unpacks CGAL's
 # release tarball into FOLDER and sets cgal_root to the absolute path of the CGAL-x.y.z folder.

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Copyright (c) 2026 The Mesh_saliency authors.
-# This file is part of the Mesh_saliency package for CGAL.
-# SPDX-License-Identifier: GPL-3.0-or-later
 #
-# Author(s): The Mesh_saliency authors
+# This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+#
+# $URL$
+# $Id$
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+#
+# Author(s)     : The Mesh_saliency authors
 #
 # CI: the whole test suite built with AddressSanitizer + UBSan (g++, a build folder of its
 # own), then a one-minute run of the libFuzzer target (clang). Needs the packages of the

@@ -1,6 +1,12 @@
 # Copyright (c) 2026 The Mesh_saliency authors.
-# This file is part of the Mesh_saliency package for CGAL.
-# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+#
+# $URL$
+# $Id$
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+#
+# Author(s)     : The Mesh_saliency authors
 #
 # What every build of the package's programs needs: the dependencies, the header-only target
 # CGAL::Mesh_saliency, the warning flags and mesh_saliency_program(). Included by the top-level
@@ -44,13 +50,33 @@ if(TARGET CGAL::TBB_support)
 endif()
 
 # Warnings for the project's own code only: CGAL and Boost come from /usr/include (or are
-# marked SYSTEM by CGAL's targets), which the compiler treats as system headers.
+# marked SYSTEM by CGAL's targets), which the compiler treats as system headers. Each compiler
+# gets its own flags: GCC's and Clang's (MESH_SALIENCY_GNU_LIKE, also Apple's Clang and
+# clang-cl's GNU driver), MSVC's /W4 (and clang-cl's, which takes MSVC's), none for others.
+if(CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang|AppleClang)$" AND NOT CMAKE_CXX_SIMULATE_ID STREQUAL "MSVC")
+  set(MESH_SALIENCY_GNU_LIKE TRUE)
+else()
+  set(MESH_SALIENCY_GNU_LIKE FALSE)
+endif()
 add_library(mesh_saliency_warnings INTERFACE)
-target_compile_options(mesh_saliency_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
-if(MESH_SALIENCY_WERROR)
-  target_compile_options(mesh_saliency_warnings INTERFACE -Werror)
+if(MESH_SALIENCY_GNU_LIKE)
+  target_compile_options(mesh_saliency_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+  if(MESH_SALIENCY_WERROR)
+    target_compile_options(mesh_saliency_warnings INTERFACE -Werror)
+  endif()
+elseif(MSVC)
+  # /permissive-: standard conformance, as GCC and Clang have it; /bigobj: CGAL's objects.
+  target_compile_options(mesh_saliency_warnings INTERFACE /W4 /permissive- /bigobj)
+  if(MESH_SALIENCY_WERROR)
+    target_compile_options(mesh_saliency_warnings INTERFACE /WX)
+  endif()
+elseif(MESH_SALIENCY_WERROR)
+  message(WARNING "Mesh_saliency: no warning flags for ${CMAKE_CXX_COMPILER_ID}; MESH_SALIENCY_WERROR has no effect")
 endif()
 if(MESH_SALIENCY_SANITIZE)
+  if(NOT MESH_SALIENCY_GNU_LIKE)
+    message(FATAL_ERROR "Mesh_saliency: MESH_SALIENCY_SANITIZE needs GCC or Clang (${CMAKE_CXX_COMPILER_ID} here)")
+  endif()
   target_compile_options(mesh_saliency_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(mesh_saliency_warnings INTERFACE -fsanitize=address,undefined)
 endif()
@@ -59,7 +85,7 @@ endif()
 # package's headers took about half of every program's compile time, again in each of them.
 # It is compiled once (target mesh_saliency_pch) and reused by every mesh_saliency_program();
 # GCC checks it matches each program's flags (-Winvalid-pch, an error with
-# MESH_SALIENCY_WERROR). Measured on test_segmentation.cpp: 50 s of CPU instead of 68; the
+# MESH_SALIENCY_WERROR; GCC only). Measured on test_segmentation.cpp: 50 s of CPU instead of 68; the
 # header itself takes about 50 s, once. Off: each program parses the headers it includes, and
 # nothing else (how to check that a program includes what it uses), and the package is
 # header-only in them, as in users' programs.
@@ -88,7 +114,9 @@ if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
                                        "${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp")
   target_link_libraries(mesh_saliency_pch PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
   target_compile_definitions(mesh_saliency_pch PUBLIC CGAL_MESH_SALIENCY_COMPILED_CORE)
-  target_compile_options(mesh_saliency_pch PRIVATE -Winvalid-pch)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(mesh_saliency_pch PRIVATE -Winvalid-pch)
+  endif()
   target_precompile_headers(mesh_saliency_pch PRIVATE
     <CGAL/Exact_predicates_inexact_constructions_kernel.h>
     <CGAL/Polyhedron_3.h>
@@ -110,7 +138,7 @@ if(MESH_SALIENCY_PRECOMPILED_HEADERS AND NOT TARGET mesh_saliency_pch)
   # Reading is not what the programs measure, and -O3 cost a fifth of this file's compile time.
   set_source_files_properties("${CMAKE_CURRENT_LIST_DIR}/Mesh_saliency_instances.cpp" PROPERTIES
                               SKIP_PRECOMPILE_HEADERS ON
-                              COMPILE_OPTIONS "$<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O1>")
+                              COMPILE_OPTIONS "$<$<AND:$<BOOL:${MESH_SALIENCY_GNU_LIKE}>,$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>>:-O1>")
 endif()
 
 # mesh_saliency_program(<name> [STANDALONE] <source>...): an executable of this project.
@@ -121,7 +149,9 @@ function(mesh_saliency_program name)
   add_executable(${name} ${_program_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE CGAL::Mesh_saliency mesh_saliency_warnings)
   if(TARGET mesh_saliency_pch AND NOT _program_STANDALONE)
-    target_compile_options(${name} PRIVATE -Winvalid-pch)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${name} PRIVATE -Winvalid-pch)
+    endif()
     target_precompile_headers(${name} REUSE_FROM mesh_saliency_pch)
     target_link_libraries(${name} PRIVATE mesh_saliency_pch)
   endif()

@@ -1,8 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // For this project's own programs only (not installed; users' programs do not need it): the
 // function templates that most of the programs instantiate alike, declared as explicitly

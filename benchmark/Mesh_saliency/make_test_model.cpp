@@ -1,8 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 
 // Writes a generated model in the benchmark's format, for tests that need a data folder
 // without downloaded data: a sphere with five limbs (make_limbed_sphere()) as OFF, and its

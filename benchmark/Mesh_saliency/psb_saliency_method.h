@@ -1,8 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 
 #ifndef CGAL_MESH_SALIENCY_BENCHMARK_PSB_SALIENCY_METHOD_H
 #define CGAL_MESH_SALIENCY_BENCHMARK_PSB_SALIENCY_METHOD_H

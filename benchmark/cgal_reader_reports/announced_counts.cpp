@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // CGAL::IO::internal::read_OFF() (CGAL/IO/OFF.h) resizes the points and polygons to the
 // header's counts before it reads anything, and each polygon to the size its face line

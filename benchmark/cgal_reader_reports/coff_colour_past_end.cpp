@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // COFF: File_scanner_OFF::scan_color() reads entries[first_color_index + 2] without checking
 // how many values the vertex line has. Vertex 0 has an RGB colour, which sets has_vcolors()

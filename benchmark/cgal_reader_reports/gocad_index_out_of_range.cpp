@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // GOCAD (.ts): CGAL::IO::read_GOCAD() (CGAL/IO/GOCAD.h) stores a TRGL's ids as
 // `offset + i`, offset being minus the first VRTX's id, and never checks them against the

@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // File_scanner_OFF::scan_facet() and scan_facet_vertex_index() read a face's size and indices
 // as doubles and convert them with static_cast<std::size_t>(entries[k]): a negative value (or

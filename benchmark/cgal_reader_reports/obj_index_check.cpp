@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // OBJ: CGAL::IO::internal::read_OBJ() (CGAL/IO/OBJ.h) checks the face indices once, at the end,
 // with `maxi > points.size() || mini < -points.size()`, maxi being the largest index already

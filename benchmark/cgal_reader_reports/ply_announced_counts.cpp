@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // PLY: the readers allocate what the file announces before reading the bytes that would back
 // it. PLY_read_typed_list_with_typed_size::get() (CGAL/IO/PLY/PLY_reader.h) resizes a list to

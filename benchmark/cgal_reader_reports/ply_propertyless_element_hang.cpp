@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // PLY: the readers loop over an element's announced number of items and, for each, over its
 // properties (CGAL/IO/PLY.h, internal::read_PLY(); Surface_mesh/IO/PLY.h, read_PLY()). An

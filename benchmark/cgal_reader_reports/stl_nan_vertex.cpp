@@ -1,5 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 //
 // Binary STL: CGAL::IO::internal::parse_binary_STL() (CGAL/IO/STL/STL_reader.h) merges equal
 // vertices with a std::map<Point, int>, ordered by Point_3's operator< (x, then y, then z).

@@ -1,6 +1,12 @@
 # Copyright (c) 2026 The Mesh_saliency authors.
-# This file is part of the Mesh_saliency package for CGAL.
-# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# This file is part of CGAL (www.cgal.org).
+#
+# $URL$
+# $Id$
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+#
+# Author(s)     : The Mesh_saliency authors
 #
 # The shipped programs on hostile inputs and output paths (issue 25): each refusal is a
 # message and a non-zero exit, and no input file or non-regular file is changed.

@@ -1,11 +1,17 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 
 #ifndef CGAL_MESH_SALIENCY_H
 #define CGAL_MESH_SALIENCY_H
+
+#include <CGAL/license/Mesh_saliency.h>
 
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 #include <CGAL/Mesh_saliency/internal/vertex_saliency.h>
@@ -89,7 +95,12 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
       \cgalParamType{a class model of `Kernel`}
       \cgalParamDefault{a \cgal Kernel deduced from the point type}
     \cgalParamNEnd
-    \cgalParamNBegin{vertex_index_map, face_index_map}
+    \cgalParamNBegin{vertex_index_map}
+      \cgalParamDescription{property maps associating to each vertex (face) a unique index in
+                            `[0, num_vertices(tm))` (`[0, num_faces(tm))`)}
+      \cgalParamDefault{an automatically indexed internal map, or a dynamic one if the mesh has none}
+    \cgalParamNEnd
+    \cgalParamNBegin{face_index_map}
       \cgalParamDescription{property maps associating to each vertex (face) a unique index in
                             `[0, num_vertices(tm))` (`[0, num_faces(tm))`)}
       \cgalParamDefault{an automatically indexed internal map, or a dynamic one if the mesh has none}
@@ -99,10 +110,20 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
       \cgalParamType{`int`, at least 1}
       \cgalParamDefault{3}
     \cgalParamNEnd
-    \cgalParamNBegin{protrusion_weight, boundary_weight, part_size_weight}
-      \cgalParamDescription{\f$\alpha\f$, \f$\beta\f$, \f$\gamma\f$ of Eq. 20; divided by their sum}
+    \cgalParamNBegin{protrusion_weight}
+      \cgalParamDescription{\f$\alpha\f$ of Eq. 20 (the three weights are divided by their sum)}
       \cgalParamType{`double`, finite, non-negative, not all zero}
-      \cgalParamDefault{0.5, 0.3, 0.2}
+      \cgalParamDefault{0.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{boundary_weight}
+      \cgalParamDescription{\f$\beta\f$ of Eq. 20 (the three weights are divided by their sum)}
+      \cgalParamType{`double`, finite, non-negative, not all zero}
+      \cgalParamDefault{0.3}
+    \cgalParamNEnd
+    \cgalParamNBegin{part_size_weight}
+      \cgalParamDescription{\f$\gamma\f$ of Eq. 20 (the three weights are divided by their sum)}
+      \cgalParamType{`double`, finite, non-negative, not all zero}
+      \cgalParamDefault{0.2}
     \cgalParamNEnd
     \cgalParamNBegin{convex_protrusion_only}
       \cgalParamDescription{if `true`, a vertex whose outermost crown centroid lies in front of it along
@@ -111,7 +132,21 @@ void write_optional_vertex_map(const NamedParameters& np, const TriangleMesh& tm
       \cgalParamType{`bool`}
       \cgalParamDefault{`true`}
     \cgalParamNEnd
-    \cgalParamNBegin{vertex_protrusion_map, vertex_boundary_strength_map, vertex_relative_size_map}
+    \cgalParamNBegin{vertex_protrusion_map}
+      \cgalParamDescription{optional outputs: the normalised factors \f$PD\f$, \f$BS\f$, \f$RS\f$ of each vertex,
+                            each in [0, 1] (0 for an isolated vertex)}
+      \cgalParamType{models of `WritablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                     as key and `double` as value}
+      \cgalParamDefault{not written}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_boundary_strength_map}
+      \cgalParamDescription{optional outputs: the normalised factors \f$PD\f$, \f$BS\f$, \f$RS\f$ of each vertex,
+                            each in [0, 1] (0 for an isolated vertex)}
+      \cgalParamType{models of `WritablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                     as key and `double` as value}
+      \cgalParamDefault{not written}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_relative_size_map}
       \cgalParamDescription{optional outputs: the normalised factors \f$PD\f$, \f$BS\f$, \f$RS\f$ of each vertex,
                             each in [0, 1] (0 for an isolated vertex)}
       \cgalParamType{models of `WritablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`

@@ -43,7 +43,9 @@ if(MESH_SALIENCY_TEST_UNITS GREATER 0)
   set_target_properties(test_mesh_saliency PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${_batch})
   # A file of a unity build is an included file, so GCC takes the helpers in its anonymous
   # namespace for a header's, which every includer would get a copy of; here each is included once.
-  target_compile_options(test_mesh_saliency PRIVATE -Wno-subobject-linkage)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(test_mesh_saliency PRIVATE -Wno-subobject-linkage)
+  endif()
 endif()
 # Optimised at -Og in the optimised configurations: most of the program's compile time went
 # to -O3's optimisations (82% of it, measured with -ftime-report), which the suites, a few
@@ -53,9 +55,12 @@ endif()
 # -Wmaybe-uninitialized warns of CGAL's own property maps (property_map.h), so it is off. The
 # examples and the benchmark programs keep the configuration's flags.
 option(MESH_SALIENCY_TESTS_AT_OG "Compile the test suites at -Og in Release and RelWithDebInfo" ON)
-if(MESH_SALIENCY_TESTS_AT_OG)
-  target_compile_options(test_mesh_saliency PRIVATE
-                         $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-Og -Wno-maybe-uninitialized>)
+# (GCC's and Clang's -Og; -Wno-maybe-uninitialized is GCC's warning.)
+if(MESH_SALIENCY_TESTS_AT_OG AND MESH_SALIENCY_GNU_LIKE)
+  target_compile_options(test_mesh_saliency PRIVATE $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-Og>)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(test_mesh_saliency PRIVATE $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-Wno-maybe-uninitialized>)
+  endif()
 endif()
 foreach(suite IN LISTS MESH_SALIENCY_TEST_SUITES)
   add_test(NAME ${suite} COMMAND test_mesh_saliency --run_test=${suite} --log_level=test_suite)

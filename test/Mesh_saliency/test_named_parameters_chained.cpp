@@ -4,7 +4,15 @@
 // repository's form (each parameter taking the ones it extends as a second argument).
 // Built only when include/CGAL/Mesh_saliency/parameters.h is in that form.
 #define BOOST_TEST_MODULE named_parameters_chained
-#include <boost/test/unit_test.hpp>
+// The repository's build links Boost.Test's compiled library (BOOST_TEST_DYN_LINK); CGAL's
+// testsuite (test/Mesh_saliency/CMakeLists.txt of the CGAL branch, .ci/upstream_layout.sh)
+// needs no compiled library: the framework is then compiled into this file, from Boost.Test's
+// header-only form (the other files of the program include <boost/test/unit_test.hpp>).
+#ifdef BOOST_TEST_DYN_LINK
+#  include <boost/test/unit_test.hpp>
+#else
+#  include <boost/test/included/unit_test.hpp>
+#endif
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

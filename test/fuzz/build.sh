@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Copyright (c) 2026 The Mesh_saliency authors.
-# This file is part of the Mesh_saliency package for CGAL.
-# SPDX-License-Identifier: GPL-3.0-or-later
 #
-# Author(s): The Mesh_saliency authors
+# This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+#
+# $URL$
+# $Id$
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+#
+# Author(s)     : The Mesh_saliency authors
 #
 # Builds the libFuzzer target with clang and AddressSanitizer + UBSan:
 #   test/fuzz/build.sh [BUILD_DIR]      (default: build-fuzz at the top of the repository)

@@ -1,8 +1,12 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of the Mesh_saliency package for CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 
 // libFuzzer target: OFF, PLY, OBJ or STL bytes -> the checked readers -> vertex saliency -> segmentation ->
 // benchmark metrics and .seg round trip, on a Surface_mesh or a Polyhedron_3. Built with

@@ -1,11 +1,17 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 
 #ifndef CGAL_MESH_SALIENCY_PART_SALIENCY_H
 #define CGAL_MESH_SALIENCY_PART_SALIENCY_H
+
+#include <CGAL/license/Mesh_saliency.h>
 
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 #include <CGAL/Mesh_saliency/internal/part_saliency.h>
@@ -63,12 +69,29 @@ public:
     \param np an optional sequence of named parameters among the ones listed below
 
     \cgalNamedParamsBegin
-      \cgalParamNBegin{vertex_point_map, geom_traits, face_index_map, vertex_index_map}
+      \cgalParamNBegin{vertex_point_map}
         \cgalParamDescription{as in `vertex_saliency_values()`}
       \cgalParamNEnd
-      \cgalParamNBegin{protrusion_weight, boundary_weight, part_size_weight}
+      \cgalParamNBegin{geom_traits}
+        \cgalParamDescription{as in `vertex_saliency_values()`}
+      \cgalParamNEnd
+      \cgalParamNBegin{face_index_map}
+        \cgalParamDescription{as in `vertex_saliency_values()`}
+      \cgalParamNEnd
+      \cgalParamNBegin{vertex_index_map}
+        \cgalParamDescription{as in `vertex_saliency_values()`}
+      \cgalParamNEnd
+      \cgalParamNBegin{protrusion_weight}
         \cgalParamDescription{the weights, as in `vertex_saliency_values()`}
-        \cgalParamDefault{0.5, 0.3, 0.2}
+        \cgalParamDefault{0.5}
+      \cgalParamNEnd
+      \cgalParamNBegin{boundary_weight}
+        \cgalParamDescription{the weights, as in `vertex_saliency_values()`}
+        \cgalParamDefault{0.3}
+      \cgalParamNEnd
+      \cgalParamNBegin{part_size_weight}
+        \cgalParamDescription{the weights, as in `vertex_saliency_values()`}
+        \cgalParamDefault{0.2}
       \cgalParamNEnd
       \cgalParamNBegin{effective_area_weight}
         \cgalParamDescription{\f$\delta\f$ of Eq. 23: 1 measures parts by surface area only, 0 by Gauss area only}

@@ -1,11 +1,17 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 
 #ifndef CGAL_MESH_SALIENCY_EVALUATION_H
 #define CGAL_MESH_SALIENCY_EVALUATION_H
+
+#include <CGAL/license/Mesh_saliency.h>
 
 #include <CGAL/Mesh_saliency/internal/evaluation_contingency.h>
 #include <CGAL/Mesh_saliency/internal/evaluation_cut_discrepancy.h>

@@ -1,11 +1,17 @@
 // Copyright (c) 2026 The Mesh_saliency authors.
-// This file is part of the Mesh_saliency package for CGAL.
-// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Author(s): The Mesh_saliency authors
+// This file is part of CGAL (www.cgal.org).
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : The Mesh_saliency authors
 
 #ifndef CGAL_MESH_SALIENCY_IO_INTERNAL_OFF_CHECK_H
 #define CGAL_MESH_SALIENCY_IO_INTERNAL_OFF_CHECK_H
+
+#include <CGAL/license/Mesh_saliency.h>
 
 // A strict grammar for OFF files, a subset of what CGAL 5.5's OFF reader
 // (CGAL/IO/OFF/File_header_OFF_impl.h, File_scanner_OFF.h, CGAL/IO/OFF.h) reads with the same
