@@ -52,6 +52,11 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "short_boundary_score") s.short_boundary_score = value;
     else if(name == "settled_crease_ratio") s.settled_crease_ratio = value;
     else if(name == "protrusion_ratio") s.protrusion_ratio = value;
+    else if(name == "noise_detection") s.noise.detection = value;
+    else if(name == "noise_roughness") s.noise.roughness = value;
+    else if(name == "noise_smoothing_factor") s.noise.smoothing_factor = value;
+    else if(name == "noise_smoothing_iterations") s.noise.maximum_iterations = unsigned(value);
+    else if(name == "noise_crease_magnitude") s.noise.crease_magnitude = value;
     else if(name == "sub_part_fraction") s.sub_part_fraction = value;
     else if(name == "sub_part_growth_size") s.sub_part_growth_size = value;
     else if(name == "sub_part_inner_depth") s.sub_part_inner_depth = value;

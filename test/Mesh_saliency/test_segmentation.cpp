@@ -115,6 +115,66 @@ BOOST_AUTO_TEST_CASE(the_result_does_not_depend_on_the_sampling_density)
   check_limbs_are_segmented(ms::Segmentation_variant::MINIMA_RULE, 6);
 }
 
+// The shape with every vertex moved along its normal by a Gaussian of `sigma` mean edge lengths
+// (a scan's noise; the faces, and so the known parts, are unchanged).
+Shape with_normal_noise(const Shape& shape, double sigma, unsigned seed)
+{
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
+  double edge_sum = 0;
+  for(const auto& t : shape.triangles)
+    for(int j = 0; j < 3; ++j) edge_sum += msi::distance(arrays.points[t[j]], arrays.points[t[(j + 1) % 3]]);
+  const double deviation = sigma * edge_sum / double(3 * shape.triangles.size());
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gaussian(0.0, deviation);
+  Shape noisy = shape;
+  for(std::size_t v = 0; v < noisy.points.size(); ++v)
+  {
+    const double offset = gaussian(random);
+    for(int c = 0; c < 3; ++c) noisy.points[v][c] += offset * arrays.vertex_normals[v][c];
+  }
+  return noisy;
+}
+
+// Noise of 0.2 edge lengths along the normals: the segmentation finds it (three Taubin pairs
+// take most of the roughness away, which they do not on the clean shape), segments a smoothed
+// copy and still gives the body and the four limbs. Without the noise handling the same noisy
+// shape comes back in more pieces, the failure this guards against.
+BOOST_AUTO_TEST_CASE(normal_noise_is_smoothed_away_and_the_parts_stay)
+{
+  const Shape clean = ms::make_limbed_sphere(5, four_limbs);
+  const Shape noisy = with_normal_noise(clean, 0.2, 7);
+  const msi::Noise_settings noise;
+  msi::Mesh_arrays smoothed;
+  const auto clean_arrays = msi::make_mesh_arrays(to_mesh<Surface_mesh>(clean), CGAL::parameters::default_values(), "test");
+  const auto noisy_arrays = msi::make_mesh_arrays(to_mesh<Surface_mesh>(noisy), CGAL::parameters::default_values(), "test");
+  BOOST_TEST(msi::smooth_noisy_mesh(clean_arrays, noise, smoothed) == 0u);
+  BOOST_TEST(smoothed.number_of_faces == 0u);
+  const unsigned pairs = msi::smooth_noisy_mesh(noisy_arrays, noise, smoothed);
+  BOOST_TEST(pairs >= 6u);
+  BOOST_TEST(pairs <= unsigned(noise.smoothing_factor * noise.maximum_iterations) + 3u);
+  BOOST_TEST(smoothed.number_of_faces == noisy_arrays.number_of_faces);
+
+  for(const Shape* shape : {&clean, &noisy})
+  {
+    const auto mesh = to_mesh<Surface_mesh>(*shape);
+    std::size_t count = 0;
+    const auto ids = segment(mesh, count);
+    check_valid_segmentation(mesh, ids, count);
+    BOOST_TEST_CONTEXT((shape == &clean ? "clean" : "noisy"))
+    {
+      BOOST_TEST(count == 5u);
+      BOOST_TEST(ms::rand_index(mesh, ids, shape->part_of_triangle).error < 0.03);
+    }
+  }
+
+  msi::Segmentation_settings unhandled;
+  unhandled.noise.detection = std::numeric_limits<double>::infinity();
+  msi::Vertex_factors factors;
+  const std::vector<double> saliency = msi::compute_vertex_saliency(noisy_arrays, unhandled.saliency, factors);
+  std::vector<msi::Index> segment_of;
+  BOOST_TEST(msi::segment_mesh(noisy_arrays, saliency, unhandled, segment_of) > 5u);
+}
+
 // A fuzzy region deeper than maximum_band_depth is cut in passes of bands centred on the
 // previous cut: with bands of 4 rings on a mesh whose region is about 18 rings deep, the limbs
 // are still cut at their creases.

@@ -225,7 +225,7 @@ public:
   std::size_t merge_weak_boundaries(double threshold, std::size_t automatic_budget, double crease_factor,
                                     double protrusion_ratio, bool weak_only = false, double short_boundary_score = 0.0)
   {
-    struct Boundary { double length = 0, concavity = 0; };
+    struct Boundary { double length = 0, concavity = 0, magnitude = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
     auto for_each_edge = [&](auto&& visit) {
       for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
@@ -251,6 +251,7 @@ public:
         return;
       Boundary& b = boundaries[std::minmax(segment_of_[f], segment_of_[g])];
       b.length += length;
+      b.magnitude += length * concavity;
       if(concavity > crease_factor * mean_concavity)
         b.concavity += length;
     });
@@ -267,7 +268,9 @@ public:
         std::pair<double, double> weakest_key{std::numeric_limits<double>::infinity(), 0.0};
         for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
         {
-          const double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
+          double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
+          if(crease_magnitude_ > 0 && it->second.length > 0)
+            score *= (std::min)(1.0, it->second.magnitude / (it->second.length * crease_magnitude_ * mean_concavity));
           const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
           const double length = it->second.length;
           if(round == 0 && score >= threshold)
@@ -295,13 +298,23 @@ public:
         Boundary& u = updated[std::minmax(a, c)];
         u.length += b.length;
         u.concavity += b.concavity;
+        u.magnitude += b.magnitude;
       }
       boundaries.swap(updated);
     }
     return automatic > 0 ? automatic : number_alive();
   }
 
+  // From now on, merge_weak_boundaries() scales a boundary's score by its mean concavity over
+  // `magnitude` times the mesh's mean, when that is below 1 (0: not at all). On a noisy mesh,
+  // even smoothed, a cut that wanders along the noise's grooves finds enough edges above the
+  // crease factor to pass for a crease, but their concavity stays a few times the mean, where
+  // a part's crease is tens of times (measured on a noisy cup's boundaries: 2 to 8 against 29 at
+  // the handle). Clean meshes keep 0: their limbs' creases are mild and the test would merge them.
+  void set_crease_magnitude(double magnitude) { crease_magnitude_ = magnitude; }
+
 private:
+  double crease_magnitude_ = 0;
   const Mesh_arrays& mesh_;
   std::vector<Index>& segment_of_;
   std::vector<std::vector<Index>> faces_;

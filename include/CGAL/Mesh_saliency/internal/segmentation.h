@@ -19,6 +19,7 @@
 #include <CGAL/Mesh_saliency/internal/compiled_core.h>
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 #include <CGAL/Mesh_saliency/internal/segment_hierarchy.h>
+#include <CGAL/Mesh_saliency/internal/smoothing.h>
 #include <CGAL/Mesh_saliency/internal/vertex_saliency.h>
 #include <CGAL/Mesh_saliency/parameters.h>
 
@@ -56,6 +57,7 @@ struct Segmentation_settings
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
   double sub_part_growth_size = 0.5;    // MINIMA_RULE: a sub-part takes every face it reaches up to this times PR_min
   double sub_part_inner_depth = 0.25;   // MINIMA_RULE: the cut may move a sub-part's boundary inwards by this fraction of its depth
+  Noise_settings noise;               // noisy meshes (scans) are segmented on a smoothed copy
   Saliency_settings saliency;
 
   void check(const char* function_name) const
@@ -95,6 +97,7 @@ struct Segmentation_settings
       fail("sub_part_growth_size must be finite and non-negative");
     if(!(sub_part_inner_depth > 0 && sub_part_inner_depth <= 1))
       fail("sub_part_inner_depth must lie in (0, 1]");
+    noise.check(function_name);
     saliency.check(function_name);
   }
 };

@@ -38,12 +38,23 @@ namespace internal {
 // crease sets apart first, then the least salient boundaries; with PAPER, the smallest segment
 // into its neighbour.
 CGAL_MESH_SALIENCY_CORE_INLINE
-void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<double>& saliency,
+void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<double>& saliency,
                              const Segmentation_settings& settings, Segment_hierarchy_data& hierarchy,
                              Segmentation_timings* timings)
 {
   Segmentation_timings local_timings;
   Segmentation_timings& time = timings ? *timings : local_timings;
+  // A noisy mesh (a scan, a quantised file) is segmented on a smoothed copy, and its boundaries'
+  // creases must be deep as well as long (see Noise_settings and set_crease_magnitude()). The
+  // saliency is left as it is: measured, smoothing it changes nothing; the noise's harm is in
+  // the cuts and the creases of the merging.
+  Mesh_arrays smoothed_mesh;
+  bool noisy = false;
+  {
+    Phase_clock clock(time.features);
+    noisy = smooth_noisy_mesh(input_mesh, settings.noise, smoothed_mesh) > 0;
+  }
+  const Mesh_arrays& mesh = noisy ? smoothed_mesh : input_mesh;
   const std::size_t n = mesh.number_of_faces;
   hierarchy = Segment_hierarchy_data();
   std::vector<Index> segment_of(n, no_index);
@@ -53,6 +64,8 @@ void build_segment_hierarchy(const Mesh_arrays& mesh, const std::vector<double>&
   const Dual_graph graph = make_dual_graph(mesh);
   Part_cutter cutter(mesh, graph, settings, time);
   Segment_table segments(mesh, segment_of);
+  if(noisy)
+    segments.set_crease_magnitude(settings.noise.crease_magnitude);
 
   std::vector<Index> features;
   {

@@ -13,18 +13,21 @@
 
 #include <CGAL/license/Mesh_saliency.h>
 
-// Taubin's lambda|mu smoothing of the copy the algorithms work on (the user's mesh is not
-// touched): what the saliency and the segmentation then measure is the shape at a coarser scale
-// than the triangles, which noise of the order of the edge length does not reach. Experimental,
-// used by the benchmark only (psb_benchmark --set presmooth=K, presmooth_roughness=T,
-// presmooth_factor=F, presmooth_where=W; measured in benchmark/README.md, "Noise"): not part
-// of the pipeline's defaults.
+// Taubin's lambda|mu smoothing of the copy the segmentation works on (the user's mesh is not
+// touched): what it then measures is the shape at a coarser scale than the triangles, which
+// noise of the order of the edge length does not reach. smooth_noisy_mesh() is the
+// segmentation's (Noise_settings); the benchmark's presmooth options (psb_benchmark --set
+// presmooth=K, presmooth_roughness=T, presmooth_factor=F, presmooth_where=W) are the experiments
+// that led to it (benchmark/README.md, "Noise").
 
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -145,6 +148,80 @@ inline unsigned smooth_to_roughness(Mesh_arrays& m, double target, unsigned maxi
     ++done;
   }
   return done;
+}
+
+// When the segmentation treats a mesh as noisy, and what it does then (smooth_noisy_mesh()).
+struct Noise_settings
+{
+  // A mesh is noisy when three Taubin pairs lower its roughness by more than this. Measured on
+  // the benchmark's 190 development models: 0.02 at most on the clean models (curvature is what
+  // the pairs keep), 0.03 to 0.10 with normal noise of 0.2 mean edge lengths. +infinity: never.
+  double detection = 0.025;
+  double roughness = 0.05;            // a noisy mesh is smoothed until its roughness is at most this,
+  double smoothing_factor = 2;        // then until it has had this many times as many pairs,
+  unsigned maximum_iterations = 30;   // at most this many before the factor
+  // On a noisy mesh, a boundary counts its crease edges in full only when its mean concavity is
+  // this many times the mesh's mean, in proportion below (Segment_table::set_crease_magnitude()).
+  double crease_magnitude = 10;
+
+  void check(const char* function_name) const
+  {
+    auto fail = [&](const std::string& what) {
+      throw std::invalid_argument(std::string(function_name) + ": " + what);
+    };
+    if(!(detection >= 0)) // +infinity: never
+      fail("the noise detection threshold must be non-negative");
+    if(!(roughness >= 0) || !std::isfinite(roughness))
+      fail("the noise roughness target must be finite and non-negative");
+    if(!(smoothing_factor >= 1 && smoothing_factor <= 16))
+      fail("the noise smoothing factor must lie in [1, 16]");
+    if(maximum_iterations > 1000)
+      fail("the noise smoothing iterations must be at most 1000");
+    if(!(crease_magnitude >= 0) || !std::isfinite(crease_magnitude))
+      fail("the noise crease magnitude must be finite and non-negative");
+  }
+};
+
+// The copy of a noisy mesh that the segmentation works on. A mesh whose roughness is at most
+// `settings.roughness` is smooth enough; otherwise three Taubin pairs tell noise from curvature
+// (noise is what they remove: the roughness falls by more than `settings.detection`). A noisy
+// mesh's copy, `smoothed`, then gets pairs until its roughness is at most `settings.roughness`
+// (at most `settings.maximum_iterations`), then `smoothing_factor` - 1 times as many again.
+// Returns the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy.
+// Linear in the mesh's size: each pair and each roughness is one pass, and there are at most
+// smoothing_factor * maximum_iterations + 3 pairs.
+inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings& settings, Mesh_arrays& smoothed)
+{
+  smoothed = Mesh_arrays();
+  if(!std::isfinite(settings.detection) || mesh.number_of_faces == 0)
+    return 0;
+  std::vector<char> on_border(mesh.number_of_vertices, 0);
+  for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
+    for(int j = 0; j < 3; ++j)
+      if(mesh.face_neighbors[f][j] == no_index)
+        on_border[mesh.face_vertices[f][j]] = on_border[mesh.face_vertices[f][(j + 1) % 3]] = 1;
+  const double initial = roughness(mesh, on_border);
+  if(!(initial > settings.roughness))
+    return 0;
+  const unsigned probe = 3;
+  smoothed = mesh;
+  taubin_smoothing(smoothed, probe);
+  double current = roughness(smoothed, on_border);
+  if(!(initial - current > settings.detection))
+  {
+    smoothed = Mesh_arrays();
+    return 0;
+  }
+  unsigned done = probe;
+  while(done < settings.maximum_iterations && current > settings.roughness)
+  {
+    taubin_smoothing(smoothed, 1);
+    ++done;
+    current = roughness(smoothed, on_border);
+  }
+  const unsigned more = unsigned(std::lround((settings.smoothing_factor - 1) * double(done)));
+  taubin_smoothing(smoothed, more);
+  return done + more;
 }
 
 } // namespace internal
