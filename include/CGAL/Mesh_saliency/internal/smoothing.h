@@ -59,17 +59,24 @@ inline void update_geometry(Mesh_arrays& m)
   m.orientation = outward_orientation(m);
 }
 
+// on_border[v] is 1 for the vertices of border edges: the smoothing keeps them where they are.
+inline std::vector<char> border_vertices(const Mesh_arrays& m)
+{
+  std::vector<char> on_border(m.number_of_vertices, 0);
+  for(std::size_t f = 0; f < m.number_of_faces; ++f)
+    for(int j = 0; j < 3; ++j)
+      if(m.face_neighbors[f][j] == no_index)
+        on_border[m.face_vertices[f][j]] = on_border[m.face_vertices[f][(j + 1) % 3]] = 1;
+  return on_border;
+}
+
 // `iterations` lambda|mu pairs with the umbrella operator (lambda = 0.5, mu = -0.53: the
 // pass band of Taubin 1995), border vertices kept.
 inline void taubin_smoothing(Mesh_arrays& m, unsigned iterations)
 {
   if(iterations == 0)
     return;
-  std::vector<char> on_border(m.number_of_vertices, 0);
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
-    for(int j = 0; j < 3; ++j)
-      if(m.face_neighbors[f][j] == no_index)
-        on_border[m.face_vertices[f][j]] = on_border[m.face_vertices[f][(j + 1) % 3]] = 1;
+  const std::vector<char> on_border = border_vertices(m);
   std::vector<Vec3> moved(m.number_of_vertices);
   auto step = [&](double factor) {
     for(std::size_t v = 0; v < m.number_of_vertices; ++v)
@@ -136,11 +143,7 @@ inline double roughness(const Mesh_arrays& m, const std::vector<char>& on_border
 // most `maximum_iterations`; returns how many.
 inline unsigned smooth_to_roughness(Mesh_arrays& m, double target, unsigned maximum_iterations)
 {
-  std::vector<char> on_border(m.number_of_vertices, 0);
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
-    for(int j = 0; j < 3; ++j)
-      if(m.face_neighbors[f][j] == no_index)
-        on_border[m.face_vertices[f][j]] = on_border[m.face_vertices[f][(j + 1) % 3]] = 1;
+  const std::vector<char> on_border = border_vertices(m);
   unsigned done = 0;
   while(done < maximum_iterations && roughness(m, on_border) > target)
   {
@@ -195,11 +198,7 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   smoothed = Mesh_arrays();
   if(!std::isfinite(settings.detection) || mesh.number_of_faces == 0)
     return 0;
-  std::vector<char> on_border(mesh.number_of_vertices, 0);
-  for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
-    for(int j = 0; j < 3; ++j)
-      if(mesh.face_neighbors[f][j] == no_index)
-        on_border[mesh.face_vertices[f][j]] = on_border[mesh.face_vertices[f][(j + 1) % 3]] = 1;
+  const std::vector<char> on_border = border_vertices(mesh);
   const double initial = roughness(mesh, on_border);
   if(!(initial > settings.roughness))
     return 0;
