@@ -14,7 +14,6 @@
 #include "psb_timing.h"
 
 #include <CGAL/saliency_segmentation.h>
-#include <CGAL/Mesh_saliency/internal/smoothing.h>
 
 #include <algorithm>
 #include <cmath>
@@ -66,8 +65,6 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "boundary_weight") s.saliency.boundary_weight = value;
     else if(name == "part_size_weight") s.saliency.part_size_weight = value;
     else if(name == "convex_protrusion_only") s.saliency.convex_protrusion_only = value != 0;
-    else if(name == "presmooth" || name == "presmooth_where" || name == "presmooth_roughness" ||
-            name == "presmooth_factor") {} // segment_with_saliency()'s, not settings
     else throw std::invalid_argument("unknown saliency setting '" + name + "'");
   }
   s.check("psb_benchmark --set");
@@ -135,27 +132,10 @@ std::size_t segment_with_saliency(const Mesh& mesh, std::vector<std::size_t>& se
   timings.measure("saliency", [&] {
     arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "psb_benchmark saliency");
   });
-  const auto presmooth = saliency_overrides().find("presmooth");
-  const auto where = saliency_overrides().find("presmooth_where"); // 1 saliency, 2 segmentation, 3 both
-  const int w = where == saliency_overrides().end() ? 3 : int(where->second);
-  msi::Mesh_arrays smoothed = arrays;
-  const auto adaptive = saliency_overrides().find("presmooth_roughness");
-  if(adaptive != saliency_overrides().end())
-  {
-    const unsigned n = msi::smooth_to_roughness(smoothed, adaptive->second,
-                                                presmooth != saliency_overrides().end() ? unsigned(presmooth->second) : 20u);
-    const auto factor = saliency_overrides().find("presmooth_factor");
-    if(factor != saliency_overrides().end() && n > 0)
-      msi::taubin_smoothing(smoothed, unsigned(std::lround((factor->second - 1) * double(n))));
-  }
-  else if(presmooth != saliency_overrides().end())
-    msi::taubin_smoothing(smoothed, unsigned(presmooth->second));
   timings.measure("saliency", [&] {
     msi::Vertex_factors factors;
-    saliency = msi::compute_vertex_saliency((w & 1) ? smoothed : arrays, settings.saliency, factors);
+    saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors);
   });
-  if(w & 2)
-    return segment_saliency_values(smoothed, saliency, settings, segment_ids, timings);
   // Mesh_arrays index faces by the face index map, which for a Surface_mesh read from an
   // OFF file is the file's face order, the order of .seg files.
   return segment_saliency_values(arrays, saliency, settings, segment_ids, timings);

@@ -123,6 +123,37 @@ struct Mesh_arrays
   Compressed_rows vertex_faces;     // incident faces
 };
 
+// Face f's unit normal and area from `nd`, the cross product of two of its edges (twice its
+// vector area): a zero normal for a degenerate face.
+inline void set_face_normal_and_area(Mesh_arrays& m, std::size_t f, const Vec3& nd)
+{
+  const double length = std::sqrt(dot(nd, nd));
+  m.face_areas[f] = 0.5 * length;
+  m.face_normals[f] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
+}
+
+// Area-weighted vertex normals, from the face normals: degenerate faces add nothing.
+// Each vertex sums its own row of incident faces, in the row's order, so the sums are the same
+// in parallel. (A scatter over the faces would be sequential; at a non-manifold vertex, the
+// row holds what the halfedge circulation reaches, as for the rings.)
+inline void set_vertex_normals(Mesh_arrays& m, bool parallel)
+{
+  m.vertex_normals.resize(m.number_of_vertices);
+  for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+    {
+      Vec3 n{0, 0, 0};
+      for(std::size_t j = m.vertex_faces.begin(v); j < m.vertex_faces.end(v); ++j)
+      {
+        const Index f = m.vertex_faces.items[j];
+        n = n + m.face_areas[f] * m.face_normals[f];
+      }
+      const double len = std::sqrt(dot(n, n));
+      m.vertex_normals[v] = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
+    }
+  });
+}
+
 // +1 if the mesh's faces are oriented outwards (positive signed volume), -1 otherwise: what
 // tells a protrusion from a pit and a concave crease from a convex one, whichever way the
 // faces of a closed mesh are oriented. The volume is that of the cones from the centroid of the
@@ -312,9 +343,7 @@ Mesh_arrays make_mesh_arrays_from_maps(const TriangleMesh& tm, const GeomTraits&
         const auto n = cross_product(vector(p, get(vpm, target(h, tm))), vector(p, get(vpm, target(next(h, tm), tm))));
         nd = Vec3{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())};
       }
-      const double length = std::sqrt(dot(nd, nd));
-      m.face_areas[fi] = 0.5 * length;
-      m.face_normals[fi] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
+      set_face_normal_and_area(m, fi, nd);
     }
   });
   if(has_other_polygons)
@@ -366,24 +395,7 @@ Mesh_arrays make_mesh_arrays_from_maps(const TriangleMesh& tm, const GeomTraits&
     }
   });
 
-  // Area-weighted vertex normals, from the face normals above: degenerate faces add nothing.
-  // Each vertex sums its own row of incident faces, in the row's order, so the sums are the same
-  // in parallel. (A scatter over the faces would be sequential; at a non-manifold vertex, the
-  // row holds what the halfedge circulation reaches, as for the rings.)
-  m.vertex_normals.resize(m.number_of_vertices);
-  for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
-    for(std::size_t v = first; v < last; ++v)
-    {
-      Vec3 n{0, 0, 0};
-      for(std::size_t j = m.vertex_faces.begin(v); j < m.vertex_faces.end(v); ++j)
-      {
-        const Index f = m.vertex_faces.items[j];
-        n = n + m.face_areas[f] * m.face_normals[f];
-      }
-      const double len = std::sqrt(dot(n, n));
-      m.vertex_normals[v] = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
-    }
-  });
+  set_vertex_normals(m, parallel);
   m.orientation = outward_orientation(m);
   return m;
 }

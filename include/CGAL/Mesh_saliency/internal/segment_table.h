@@ -269,7 +269,7 @@ public:
         for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
         {
           double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
-          if(crease_magnitude_ > 0 && it->second.length > 0)
+          if(crease_magnitude_ > 0 && mean_concavity > 0 && it->second.length > 0)
             score *= (std::min)(1.0, it->second.magnitude / (it->second.length * crease_magnitude_ * mean_concavity));
           const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
           const double length = it->second.length;

@@ -13,12 +13,10 @@
 
 #include <CGAL/license/Mesh_saliency.h>
 
-// Taubin's lambda|mu smoothing of the copy the segmentation works on (the user's mesh is not
-// touched): what it then measures is the shape at a coarser scale than the triangles, which
-// noise of the order of the edge length does not reach. smooth_noisy_mesh() is the
-// segmentation's (Noise_settings); the benchmark's presmooth options (psb_benchmark --set
-// presmooth=K, presmooth_roughness=T, presmooth_factor=F, presmooth_where=W) are the experiments
-// that led to it (benchmark/README.md, "Noise").
+// The segmentation's noise step (smooth_noisy_mesh(), Noise_settings): a noisy mesh is told
+// from a curved one by how much Taubin's lambda|mu smoothing takes its roughness away, and then
+// segmented on a smoothed copy (the user's mesh is not touched), whose shape is seen at a
+// coarser scale than the noise's (benchmark/README.md, "Noise and re-tessellation").
 
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 
@@ -42,20 +40,10 @@ inline void update_geometry(Mesh_arrays& m)
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
   {
     const auto& fv = m.face_vertices[f];
-    const Vec3 nd = cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]);
-    const double length = std::sqrt(dot(nd, nd));
-    m.face_areas[f] = 0.5 * length;
-    m.face_normals[f] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
+    set_face_normal_and_area(m, f, cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]));
     m.total_area += m.face_areas[f];
   }
-  for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-  {
-    Vec3 n{0, 0, 0};
-    for(std::size_t j = m.vertex_faces.begin(v); j < m.vertex_faces.end(v); ++j)
-      n = n + m.face_areas[m.vertex_faces.items[j]] * m.face_normals[m.vertex_faces.items[j]];
-    const double len = std::sqrt(dot(n, n));
-    m.vertex_normals[v] = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
-  }
+  set_vertex_normals(m, false);
   m.orientation = outward_orientation(m);
 }
 
@@ -70,29 +58,27 @@ inline std::vector<char> border_vertices(const Mesh_arrays& m)
   return on_border;
 }
 
+// The mean of the neighbours of vertex v, which has at least one: v plus its umbrella vector.
+inline Vec3 neighbour_mean(const Mesh_arrays& m, std::size_t v)
+{
+  Vec3 sum{0, 0, 0};
+  for(std::size_t j = m.vertex_neighbors.begin(v); j < m.vertex_neighbors.end(v); ++j)
+    sum = sum + m.points[m.vertex_neighbors.items[j]];
+  return (1.0 / double(m.vertex_neighbors.size(v))) * sum;
+}
+
 // `iterations` lambda|mu pairs with the umbrella operator (lambda = 0.5, mu = -0.53: the
-// pass band of Taubin 1995), border vertices kept.
-inline void taubin_smoothing(Mesh_arrays& m, unsigned iterations)
+// pass band of Taubin 1995), the vertices `on_border` kept; then the normals and areas again.
+inline void taubin_smoothing(Mesh_arrays& m, unsigned iterations, const std::vector<char>& on_border)
 {
   if(iterations == 0)
     return;
-  const std::vector<char> on_border = border_vertices(m);
   std::vector<Vec3> moved(m.number_of_vertices);
   auto step = [&](double factor) {
     for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-    {
-      const std::size_t n = m.vertex_neighbors.size(v);
-      if(n == 0 || on_border[v])
-      {
-        moved[v] = m.points[v];
-        continue;
-      }
-      Vec3 mean{0, 0, 0};
-      for(std::size_t j = m.vertex_neighbors.begin(v); j < m.vertex_neighbors.end(v); ++j)
-        mean = mean + m.points[m.vertex_neighbors.items[j]];
-      mean = (1.0 / double(n)) * mean;
-      moved[v] = m.points[v] + factor * (mean - m.points[v]);
-    }
+      moved[v] = m.vertex_neighbors.size(v) == 0 || on_border[v]
+                     ? m.points[v]
+                     : m.points[v] + factor * (neighbour_mean(m, v) - m.points[v]);
     for(std::size_t v = 0; v < m.number_of_vertices; ++v)
       m.points[v] = moved[v];
   };
@@ -106,8 +92,8 @@ inline void taubin_smoothing(Mesh_arrays& m, unsigned iterations)
 
 // How rough the surface is at the scale of its edges: the median, over the vertices not on a
 // border, of the umbrella vector's component along the vertex normal, relative to the mean edge
-// length. Smooth surfaces of the benchmark: 0 to 0.11; with normal noise of 0.2 edge lengths:
-// 0.12 to 0.17.
+// length. The benchmark's 190 development models: 0 to 0.123 clean, 0.063 to 0.176 with normal
+// noise of 0.2 mean edge lengths (so the roughness alone does not tell noise from curvature).
 inline double roughness(const Mesh_arrays& m, const std::vector<char>& on_border)
 {
   double edge_sum = 0;
@@ -124,33 +110,12 @@ inline double roughness(const Mesh_arrays& m, const std::vector<char>& on_border
   std::vector<double> offsets;
   offsets.reserve(m.number_of_vertices);
   for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-  {
-    const std::size_t n = m.vertex_neighbors.size(v);
-    if(n == 0 || on_border[v])
-      continue;
-    Vec3 mean{0, 0, 0};
-    for(std::size_t j = m.vertex_neighbors.begin(v); j < m.vertex_neighbors.end(v); ++j)
-      mean = mean + m.points[m.vertex_neighbors.items[j]];
-    offsets.push_back(std::fabs(dot((1.0 / double(n)) * mean - m.points[v], m.vertex_normals[v])) / mean_edge);
-  }
+    if(m.vertex_neighbors.size(v) > 0 && !on_border[v])
+      offsets.push_back(std::fabs(dot(neighbour_mean(m, v) - m.points[v], m.vertex_normals[v])) / mean_edge);
   if(offsets.empty())
     return 0;
   std::nth_element(offsets.begin(), offsets.begin() + std::ptrdiff_t(offsets.size() / 2), offsets.end());
   return offsets[offsets.size() / 2];
-}
-
-// Taubin pairs until the roughness is at most `target` (none on a surface smooth enough), at
-// most `maximum_iterations`; returns how many.
-inline unsigned smooth_to_roughness(Mesh_arrays& m, double target, unsigned maximum_iterations)
-{
-  const std::vector<char> on_border = border_vertices(m);
-  unsigned done = 0;
-  while(done < maximum_iterations && roughness(m, on_border) > target)
-  {
-    taubin_smoothing(m, 1);
-    ++done;
-  }
-  return done;
 }
 
 // When the segmentation treats a mesh as noisy, and what it does then (smooth_noisy_mesh()).
@@ -204,7 +169,7 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
     return 0;
   const unsigned probe = 3;
   smoothed = mesh;
-  taubin_smoothing(smoothed, probe);
+  taubin_smoothing(smoothed, probe, on_border);
   double current = roughness(smoothed, on_border);
   if(!(initial - current > settings.detection))
   {
@@ -214,12 +179,12 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   unsigned done = probe;
   while(done < settings.maximum_iterations && current > settings.roughness)
   {
-    taubin_smoothing(smoothed, 1);
+    taubin_smoothing(smoothed, 1, on_border);
     ++done;
     current = roughness(smoothed, on_border);
   }
   const unsigned more = unsigned(std::lround((settings.smoothing_factor - 1) * double(done)));
-  taubin_smoothing(smoothed, more);
+  taubin_smoothing(smoothed, more, on_border);
   return done + more;
 }
 
