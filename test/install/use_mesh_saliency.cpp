@@ -83,7 +83,9 @@ int main()
 #else
   const bool tbb = false;
 #endif
+#ifdef EXPECT_TBB // set by the install test; a copy of this program builds without it
   check(tbb == bool(EXPECT_TBB), "TBB is linked exactly when Mesh_saliencyConfig.cmake found it");
+#endif
   std::cout << "TBB: " << (tbb ? "yes" : "no") << "\n";
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
