@@ -14,11 +14,9 @@
 #include <CGAL/license/Mesh_saliency.h>
 
 #include <CGAL/Mesh_saliency/internal/dual_graph.h>
+#include <CGAL/Mesh_saliency/internal/flow_network.h>
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 
-#include <boost/graph/compressed_sparse_row_graph.hpp>
-#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
-#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -27,50 +25,6 @@
 namespace CGAL {
 namespace Mesh_saliency {
 namespace internal {
-
-// Minimum s-t cut by Boost.Graph's Boykov-Kolmogorov max-flow on a compressed sparse row
-// graph. Arcs 2i and 2i+1 must be each other's reverse. Returns, per node, whether it lies
-// on the source side of the cut.
-inline std::vector<bool> minimum_cut_source_side(const std::vector<std::pair<std::size_t, std::size_t>>& arcs,
-                                                 const std::vector<double>& capacity, std::size_t number_of_nodes,
-                                                 std::size_t source, std::size_t sink)
-{
-  struct Arc_id { std::size_t id; };
-  using Flow_graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Arc_id>;
-  using Edge = boost::graph_traits<Flow_graph>::edge_descriptor;
-  std::vector<Arc_id> ids(arcs.size());
-  for(std::size_t i = 0; i < arcs.size(); ++i) ids[i].id = i;
-  const Flow_graph graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), ids.begin(), number_of_nodes);
-
-  const std::size_t m = num_edges(graph);
-  std::vector<Edge> edge_of_arc(m);
-  for(const Edge& e : boost::make_iterator_range(edges(graph)))
-    edge_of_arc[graph[e].id] = e;
-  std::vector<double> edge_capacity(m), residual(m);
-  std::vector<Edge> reverse(m);
-  const auto edge_index = get(boost::edge_index, graph);
-  for(const Edge& e : boost::make_iterator_range(edges(graph)))
-  {
-    edge_capacity[get(edge_index, e)] = capacity[graph[e].id];
-    reverse[get(edge_index, e)] = edge_of_arc[graph[e].id ^ 1];
-  }
-  std::vector<boost::default_color_type> color(number_of_nodes);
-  std::vector<Edge> predecessor(number_of_nodes);
-  std::vector<long> distance(number_of_nodes);
-  const auto vertex_index = get(boost::vertex_index, graph);
-  boost::boykov_kolmogorov_max_flow(graph, boost::make_iterator_property_map(edge_capacity.begin(), edge_index),
-                                    boost::make_iterator_property_map(residual.begin(), edge_index),
-                                    boost::make_iterator_property_map(reverse.begin(), edge_index),
-                                    boost::make_iterator_property_map(predecessor.begin(), vertex_index),
-                                    boost::make_iterator_property_map(color.begin(), vertex_index),
-                                    boost::make_iterator_property_map(distance.begin(), vertex_index), vertex_index,
-                                    source, sink);
-  // Boykov-Kolmogorov colours the source tree black
-  std::vector<bool> source_side(number_of_nodes);
-  for(std::size_t v = 0; v < number_of_nodes; ++v)
-    source_side[v] = (color[v] == boost::black_color);
-  return source_side;
-}
 
 struct Graph_cut_settings
 {
@@ -84,6 +38,20 @@ struct Graph_cut_settings
   double inner_terminal_fraction = 1.0;
 };
 
+// Scratch space of the boundary cuts, kept for all the cuts of a segmentation (see
+// Flow_network).
+struct Boundary_cut_workspace
+{
+  enum Role : char { NONE = 0, FUZZY, SOURCE, SINK };
+  struct Fuzzy_arc { Index u, v; Edge_geometry e; };
+  std::vector<Index> inner_boundary, outer_boundary, fuzzy, kept, piece;
+  std::vector<std::pair<Index, Index>> reached;
+  std::vector<std::pair<Index, Role>> roles;
+  std::vector<Fuzzy_arc> arcs;
+  std::vector<char> source_side;
+  Flow_network network;
+};
+
 // Boundary smoothing (paper §5.3.1, after Katz and Tal 2003). The fuzzy region is the set
 // of available faces within `fuzzy_region_depth` face rings of the part boundary, on both
 // sides. The faces just beyond it are the terminals: source inside the part (from
@@ -95,11 +63,16 @@ struct Graph_cut_settings
 // when it or the outside is too thin to have terminals.
 template <class Available>
 std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_graph& graph, Face_workspace& workspace,
-                                        const std::vector<Index>& part, std::vector<char>& in_part,
-                                        const Available& available, const Graph_cut_settings& settings)
+                                        Boundary_cut_workspace& cut, const std::vector<Index>& part,
+                                        std::vector<char>& in_part, const Available& available,
+                                        const Graph_cut_settings& settings)
 {
+  using Role = Boundary_cut_workspace::Role;
   const Index depth_limit = Index(std::max(1u, settings.fuzzy_region_depth));
-  std::vector<Index> inner_boundary, outer_boundary;
+  std::vector<Index>& inner_boundary = cut.inner_boundary;
+  std::vector<Index>& outer_boundary = cut.outer_boundary;
+  inner_boundary.clear();
+  outer_boundary.clear();
   workspace.mark.clear();
   for(Index f : part)
     for(Index g : mesh.face_neighbors[f])
@@ -112,11 +85,11 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
     return part;
 
   // fuzzy faces and terminals, by breadth-first depth from the boundary on each side
-  enum Role : char { NONE = 0, FUZZY, SOURCE, SINK };
-  std::vector<Index> fuzzy;
-  std::vector<std::pair<Index, Role>> roles;
+  std::vector<std::pair<Index, Role>>& roles = cut.roles;
+  roles.clear();
   auto collect = [&](const std::vector<Index>& start, bool inside) {
-    std::vector<std::pair<Index, Index>> reached;
+    std::vector<std::pair<Index, Index>>& reached = cut.reached;
+    reached.clear();
     Index deepest = 0;
     visit_faces(
         graph, workspace, start, [](Index) { return true; },
@@ -135,7 +108,7 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
     {
       const bool terminal = inside ? d >= terminal_depth : d == terminal_depth;
       terminals += terminal;
-      roles.emplace_back(f, terminal ? (inside ? SOURCE : SINK) : FUZZY);
+      roles.emplace_back(f, terminal ? (inside ? Role::SOURCE : Role::SINK) : Role::FUZZY);
     }
     return terminal_depth > 0 && terminals > 0;
   };
@@ -144,18 +117,20 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
 
   Stamped_map<char>& role_of = workspace.role;
   Stamped_map<Index>& node_of = workspace.node; // fuzzy face -> node in the flow graph
+  std::vector<Index>& fuzzy = cut.fuzzy;
+  fuzzy.clear();
   role_of.clear();
   node_of.clear();
   for(const auto& [f, role] : roles)
   {
     role_of.insert(f, role);
-    if(role == FUZZY && node_of.insert(f, Index(fuzzy.size())))
+    if(role == Role::FUZZY && node_of.insert(f, Index(fuzzy.size())))
       fuzzy.push_back(f);
   }
 
-  const std::size_t source_node = fuzzy.size(), sink_node = fuzzy.size() + 1;
-  struct Arc { std::size_t u, v; Edge_geometry e; };
-  std::vector<Arc> arcs;
+  const Index source_node = Index(fuzzy.size()), sink_node = Index(fuzzy.size() + 1);
+  std::vector<Boundary_cut_workspace::Fuzzy_arc>& arcs = cut.arcs;
+  arcs.clear();
   double distance_sum = 0;
   for(Index f : fuzzy)
     for(int side = 0; side < 3; ++side)
@@ -164,37 +139,35 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
       if(g == no_index) continue;
       if(!role_of.contains(g)) continue;
       const char role = role_of.at(g);
-      if(role == FUZZY && g < f) continue; // each fuzzy-fuzzy edge once
-      const std::size_t v = role == FUZZY ? node_of.at(g) : (role == SOURCE ? source_node : sink_node);
+      if(role == Role::FUZZY && g < f) continue; // each fuzzy-fuzzy edge once
+      const Index v = role == Role::FUZZY ? node_of.at(g) : (role == Role::SOURCE ? source_node : sink_node);
       arcs.push_back({node_of.at(f), v, edge_geometry(mesh, f, side)});
       distance_sum += (arcs.back().e.concave ? 1.0 : settings.convex_eta) * arcs.back().e.one_minus_cos;
     }
   const double mean_distance = arcs.empty() ? 0.0 : distance_sum / double(arcs.size());
-  // arcs 2i and 2i+1 are each other's reverse
-  std::vector<std::pair<std::size_t, std::size_t>> flow_arcs;
-  std::vector<double> arc_capacity;
-  for(const Arc& a : arcs)
+  Flow_network& network = cut.network;
+  network.clear(fuzzy.size() + 2);
+  for(const auto& a : arcs)
   {
     const double d = (a.e.concave ? 1.0 : settings.convex_eta) * a.e.one_minus_cos;
     const double c = a.e.length / (1.0 + (mean_distance > 0 ? d / mean_distance : 0.0));
-    const std::size_t from = (a.v == source_node) ? a.v : a.u, to = (a.v == source_node) ? a.u : a.v;
+    const Index from = (a.v == source_node) ? a.v : a.u, to = (a.v == source_node) ? a.u : a.v;
     const bool terminal = (a.v == source_node || a.v == sink_node);
-    flow_arcs.emplace_back(from, to);
-    arc_capacity.push_back(c);
-    flow_arcs.emplace_back(to, from);
-    arc_capacity.push_back(terminal ? 0.0 : c);
+    network.add_arc_pair(from, to, c, terminal ? 0.0 : c);
   }
-  const std::vector<bool> in_source_side = minimum_cut_source_side(flow_arcs, arc_capacity, fuzzy.size() + 2,
-                                                                    source_node, sink_node);
+  std::vector<char>& in_source_side = cut.source_side;
+  minimum_cut(network, source_node, sink_node, in_source_side);
   // new part: the faces beyond the fuzzy region inside, plus the fuzzy faces on the source side
   for(Index f : fuzzy)
     in_part[f] = in_source_side[node_of.at(f)];
   // keep the largest connected piece that holds source terminals; the rest goes back outside
-  std::vector<Index> kept, piece;
+  std::vector<Index>& kept = cut.kept;
+  std::vector<Index>& piece = cut.piece;
+  kept.clear();
   workspace.mark.clear();
   for(const auto& [f, role] : roles)
   {
-    if(role != SOURCE || workspace.mark.contains(f))
+    if(role != Role::SOURCE || workspace.mark.contains(f))
       continue;
     piece.clear();
     visit_faces(
@@ -211,6 +184,16 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
   for(Index f : fuzzy) in_part[f] = 0;
   for(Index f : kept) in_part[f] = 1;
   return kept;
+}
+
+// The same with scratch space of its own.
+template <class Available>
+std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_graph& graph, Face_workspace& workspace,
+                                        const std::vector<Index>& part, std::vector<char>& in_part,
+                                        const Available& available, const Graph_cut_settings& settings)
+{
+  Boundary_cut_workspace cut;
+  return smooth_part_boundary(mesh, graph, workspace, cut, part, in_part, available, settings);
 }
 
 } // namespace internal

@@ -109,10 +109,10 @@ public:
     Phase_clock clock(time_.boundary_smoothing);
     cut_.inner_terminal_fraction = inner_depth;
     for(Index f : grown) in_part_[f] = 1;
-    std::vector<Index> smoothed = smooth_part_boundary(mesh_, graph_, workspace_, grown, in_part_, available, cut_);
+    std::vector<Index> smoothed = smooth_part_boundary(mesh_, graph_, workspace_, cut_workspace_, grown, in_part_, available, cut_);
     for(unsigned pass = 1; pass < band_passes_ && !smoothed.empty(); ++pass)
     {
-      std::vector<Index> moved = smooth_part_boundary(mesh_, graph_, workspace_, smoothed, in_part_, available, cut_);
+      std::vector<Index> moved = smooth_part_boundary(mesh_, graph_, workspace_, cut_workspace_, smoothed, in_part_, available, cut_);
       const bool stayed = moved.size() == smoothed.size();
       smoothed.swap(moved);
       if(stayed)
@@ -127,6 +127,7 @@ private:
   const Dual_graph& graph_;
   Segmentation_timings& time_;
   Face_workspace workspace_;
+  Boundary_cut_workspace cut_workspace_;
   std::vector<double> relative_areas_;
   Part_saliency_state part_;
   std::vector<char> in_part_;
