@@ -33,6 +33,16 @@ inline std::vector<Index> salient_features(const Mesh_arrays& mesh, const std::v
   {
     if(!(saliency[v] > threshold) || mesh.vertex_faces.size(v) == 0)
       continue;
+    // Most vertices have a neighbour that beats them: the 1-ring, a part of the ring, tells
+    // without collecting it.
+    bool beaten = false;
+    for(std::size_t j = mesh.vertex_neighbors.begin(v); j < mesh.vertex_neighbors.end(v) && !beaten; ++j)
+    {
+      const Index u = mesh.vertex_neighbors.items[j];
+      beaten = saliency[u] > saliency[v] || (saliency[u] == saliency[v] && u < v);
+    }
+    if(beaten && rings > 0)
+      continue;
     ring.collect(v, rings);
     bool is_maximum = true;
     for(std::size_t i = 1; i < ring.number_of_crowns() && is_maximum; ++i)
