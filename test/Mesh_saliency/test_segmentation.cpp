@@ -6,12 +6,15 @@
 #include <CGAL/saliency_segmentation.h>
 #include <CGAL/Mesh_saliency/evaluation.h>
 #include <CGAL/Mesh_saliency/internal/boundary_graph_cut.h>
+#include <CGAL/Mesh_saliency/internal/flow_network.h>
 #include <CGAL/Mesh_saliency/internal/opposite_features.h>
 #include <CGAL/Mesh_saliency/internal/region_growing.h>
 #include <CGAL/Mesh_saliency/internal/salient_features.h>
 #include <CGAL/Mesh_saliency/internal/segmentation_steps.h>
 
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/property_map/property_map.hpp>
+#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <functional>
@@ -641,6 +644,133 @@ BOOST_AUTO_TEST_CASE(features_are_the_thresholded_local_maxima)
   BOOST_TEST(both.size() == 2u);
   std::fill(s.begin(), s.end(), 0.7); // a plateau: one feature, not 441
   BOOST_TEST(msi::salient_features(arrays, s, 0.5).size() == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(features_are_the_maxima_of_their_ring_whatever_the_values)
+{
+  // random values (with ties) against the definition: above the threshold and the largest of
+  // the 3-ring, ties to the smaller index
+  const Shape shape = grid(16, 16, 1.0, [](double x, double y) { return 0.1 * std::sin(x) * std::cos(y); });
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> level(0, 20);
+  msi::K_ring ring(arrays);
+  for(int trial = 0; trial < 5; ++trial)
+  {
+    std::vector<double> s(arrays.number_of_vertices);
+    for(double& value : s) value = 0.05 * level(random);
+    for(unsigned rings : {1u, 2u, 3u})
+    {
+      std::vector<msi::Index> expected;
+      for(std::size_t v = 0; v < s.size(); ++v)
+      {
+        if(!(s[v] > 0.3)) continue;
+        ring.collect(v, rings);
+        bool maximum = true;
+        for(std::size_t i = 1; i < ring.number_of_crowns(); ++i)
+          for(const msi::Index* u = ring.crown_begin(i); u != ring.crown_end(i); ++u)
+            maximum = maximum && !(s[*u] > s[v] || (s[*u] == s[v] && *u < v));
+        if(maximum) expected.push_back(msi::Index(v));
+      }
+      BOOST_TEST(!expected.empty());
+      BOOST_TEST(msi::salient_features(arrays, s, 0.3, rings) == expected, boost::test_tools::per_element());
+    }
+  }
+}
+
+// Boost's Boykov-Kolmogorov max flow on a fresh compressed sparse row graph: the reference
+// for the reused Flow_network.
+std::vector<char> cut_on_csr_graph(const std::vector<std::pair<std::size_t, std::size_t>>& arcs,
+                                   const std::vector<double>& capacity, std::size_t n, std::size_t s, std::size_t t)
+{
+  using Graph = boost::compressed_sparse_row_graph<boost::directedS>;
+  using Edge = boost::graph_traits<Graph>::edge_descriptor;
+  // arcs sorted by source, stably, as the graph stores them
+  std::vector<std::size_t> order(arcs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return arcs[a].first < arcs[b].first; });
+  std::vector<std::pair<std::size_t, std::size_t>> sorted;
+  std::vector<std::size_t> position(arcs.size());
+  for(std::size_t i = 0; i < order.size(); ++i)
+  {
+    sorted.push_back(arcs[order[i]]);
+    position[order[i]] = i;
+  }
+  const Graph graph(boost::edges_are_sorted, sorted.begin(), sorted.end(), n);
+  const auto index = get(boost::edge_index, graph);
+  std::vector<Edge> edge(arcs.size());
+  for(Edge e : boost::make_iterator_range(edges(graph))) edge[get(index, e)] = e;
+  std::vector<double> cap(arcs.size()), residual(arcs.size());
+  std::vector<Edge> reverse(arcs.size());
+  for(std::size_t i = 0; i < arcs.size(); ++i)
+  {
+    cap[position[i]] = capacity[i];
+    reverse[position[i]] = edge[position[i ^ 1]];
+  }
+  std::vector<boost::default_color_type> color(n);
+  std::vector<Edge> predecessor(n);
+  std::vector<long> distance(n);
+  const auto vertex = get(boost::vertex_index, graph);
+  boost::boykov_kolmogorov_max_flow(graph, boost::make_iterator_property_map(cap.begin(), index),
+                                    boost::make_iterator_property_map(residual.begin(), index),
+                                    boost::make_iterator_property_map(reverse.begin(), index),
+                                    boost::make_iterator_property_map(predecessor.begin(), vertex),
+                                    boost::make_iterator_property_map(color.begin(), vertex),
+                                    boost::make_iterator_property_map(distance.begin(), vertex), vertex, s, t);
+  std::vector<char> side(n);
+  for(std::size_t v = 0; v < n; ++v) side[v] = color[v] == boost::black_color;
+  return side;
+}
+
+BOOST_AUTO_TEST_CASE(the_reused_flow_network_cuts_as_a_fresh_graph_and_minimally)
+{
+  // one network refilled for graphs of growing and shrinking size (the reuse), each cut
+  // compared with a fresh CSR graph's and, on the small ones, with every partition's capacity
+  // capacities of a few decimals that binary floating point does not hold exactly: many cuts
+  // tie up to rounding, and which one a run returns depends on every step it takes
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> tenths(1, 3);
+  auto weight = [&](std::mt19937& r) { return 0.1 * tenths(r); };
+  msi::Flow_network network;
+  std::vector<char> side;
+  for(std::size_t n : {8u, 40u, 9u, 300u, 10u, 60u, 2000u, 500u, 1000u, 200u})
+  {
+    const std::size_t source = n - 2, sink = n - 1;
+    std::vector<std::pair<std::size_t, std::size_t>> arcs;
+    std::vector<double> capacity;
+    network.clear(n);
+    std::uniform_int_distribution<std::size_t> node(0, n - 1);
+    for(std::size_t i = 0; i < 3 * n; ++i)
+    {
+      const std::size_t u = node(random), v = node(random);
+      if(u == v) continue;
+      const double c = weight(random), back = (u == source || v == sink) ? 0.0 : c;
+      arcs.emplace_back(u, v);
+      capacity.push_back(c);
+      arcs.emplace_back(v, u);
+      capacity.push_back(back);
+      network.add_arc_pair(msi::Index(u), msi::Index(v), c, back);
+    }
+    msi::minimum_cut(network, msi::Index(source), msi::Index(sink), side);
+    BOOST_TEST(side == cut_on_csr_graph(arcs, capacity, n, source, sink), boost::test_tools::per_element());
+    BOOST_TEST(side[source] == 1);
+    BOOST_TEST(side[sink] == 0);
+    auto cut_capacity = [&](const std::function<bool(std::size_t)>& in_source) {
+      double sum = 0;
+      for(std::size_t i = 0; i < arcs.size(); ++i)
+        if(in_source(arcs[i].first) && !in_source(arcs[i].second)) sum += capacity[i];
+      return sum;
+    };
+    const double found = cut_capacity([&](std::size_t v) { return side[v] != 0; });
+    if(n <= 10)
+    {
+      double best = std::numeric_limits<double>::infinity();
+      for(std::size_t mask = 0; mask < (std::size_t(1) << (n - 2)); ++mask)
+        best = (std::min)(best, cut_capacity([&](std::size_t v) { return v == source || (v < n - 2 && (mask >> v & 1)); }));
+      BOOST_TEST(found == best, boost::test_tools::tolerance(1e-12));
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(opposite_features_maximise_the_perimeter)
