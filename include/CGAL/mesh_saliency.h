@@ -172,13 +172,9 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class
 std::pair<double, double> vertex_saliency_values(const TriangleMesh& tm, VertexSaliencyMap saliency,
                                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
-#ifndef CGAL_LINKED_WITH_TBB
-  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "CGAL::Parallel_tag needs TBB; use CGAL::Parallel_if_available_tag to fall back to sequential");
-#endif
   const char* name = "CGAL::Mesh_saliency::vertex_saliency_values";
   const internal::Saliency_settings settings = internal::saliency_settings(np, name);
-  constexpr bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+  constexpr bool parallel = internal::runs_in_parallel<ConcurrencyTag>();
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
 
   internal::Vertex_factors factors;

@@ -149,6 +149,10 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   95 models, then re-checked out of fold on 190: each rule and value chosen on four folds and judged
   on the fifth), see `benchmark/README.md`; they are not tuned to any model or category.
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy runs on TBB's threads;
+          the segmentation's steps run on one (each cut starts from what the previous cuts left).
+          The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
@@ -241,15 +245,16 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   Complexity: \f$O(n \log n)\f$-like in practice for \f$n\f$ faces: each stage is linear in the faces it
   touches, the feature pairing quadratic in the (few) features.
 */
-template <class TriangleMesh, class VertexSaliencyMap, class FaceSegmentMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class VertexSaliencyMap,
+          class FaceSegmentMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSaliencyMap saliency,
                                               FaceSegmentMap segment_ids,
                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_from_saliency_values";
   const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  const internal::Mesh_arrays mesh =
+      internal::make_mesh_arrays(tm, np, name, internal::runs_in_parallel<ConcurrencyTag>());
   const std::vector<double> values = internal::saliency_by_index(tm, mesh, saliency, np, name);
   return internal::segment_with_saliency(tm, mesh, values, segment_ids, settings, np, nullptr);
 }
@@ -261,6 +266,10 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
   (`segmentation_from_saliency_values()`), as `CGAL::segmentation_via_sdf_values()` does with SDF values.
   Takes the named parameters of both.
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy and the vertex
+          saliency run on TBB's threads; the segmentation's steps run on one (each cut starts from
+          what the previous cuts left). The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam FaceSegmentMap a model of `WritablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value
@@ -277,15 +286,17 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
 
   Complexity: that of `vertex_saliency_values()` plus that of `segmentation_from_saliency_values()`.
 */
-template <class TriangleMesh, class FaceSegmentMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class FaceSegmentMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegmentMap segment_ids,
                                              const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_via_saliency_values";
   const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  constexpr bool parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
   internal::Vertex_factors factors;
-  const std::vector<double> saliency = internal::compute_vertex_saliency(mesh, settings.saliency, factors);
+  const std::vector<double> saliency = internal::compute_vertex_saliency(mesh, settings.saliency, factors, parallel);
   return internal::segment_with_saliency(tm, mesh, saliency, segment_ids, settings, np, nullptr);
 }
 
@@ -299,6 +310,10 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
   or with the target count given here, is the segmentation that
   `segmentation_from_saliency_values()` writes with the same parameters.
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy runs on TBB's threads;
+          the segmentation's steps run on one (each cut starts from what the previous cuts left).
+          The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
@@ -314,13 +329,15 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
   \returns the hierarchy; an empty one (no segment) for a mesh without faces
   \throws std::invalid_argument in the cases of `segmentation_from_saliency_values()`
 */
-template <class TriangleMesh, class VertexSaliencyMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class VertexSaliencyMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 Segmentation_hierarchy segmentation_hierarchy_from_saliency_values(
     const TriangleMesh& tm, VertexSaliencyMap saliency, const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_from_saliency_values";
   const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  const internal::Mesh_arrays mesh =
+      internal::make_mesh_arrays(tm, np, name, internal::runs_in_parallel<ConcurrencyTag>());
   internal::Segment_hierarchy_data data;
   internal::build_segment_hierarchy(mesh, internal::saliency_by_index(tm, mesh, saliency, np, name), settings, data);
   return Segmentation_hierarchy(std::move(data));
@@ -340,20 +357,24 @@ Segmentation_hierarchy segmentation_hierarchy_from_saliency_values(
     hierarchy.segments(mesh, segment_ids, c); // c segments, nested levels
   \endcode
 
+  \tparam ConcurrencyTag as for `segmentation_via_saliency_values()`
+
   \returns the hierarchy
   \throws std::invalid_argument in the cases of `vertex_saliency_values()` and of
           `segmentation_from_saliency_values()`
 */
-template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 Segmentation_hierarchy segmentation_hierarchy_via_saliency_values(
     const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_via_saliency_values";
   const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name);
+  constexpr bool parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
   internal::Vertex_factors factors;
   internal::Segment_hierarchy_data data;
-  internal::build_segment_hierarchy(mesh, internal::compute_vertex_saliency(mesh, settings.saliency, factors),
+  internal::build_segment_hierarchy(mesh, internal::compute_vertex_saliency(mesh, settings.saliency, factors, parallel),
                                     settings, data);
   return Segmentation_hierarchy(std::move(data));
 }

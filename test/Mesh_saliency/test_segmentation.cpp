@@ -33,12 +33,12 @@ namespace msp = CGAL::Mesh_saliency::parameters;
 namespace msi = CGAL::Mesh_saliency::internal;
 
 // Segment ids in face creation order.
-template <class Mesh, class NP = CGAL::parameters::Default_named_parameters>
-std::vector<std::size_t> segment(const Mesh& mesh, std::size_t& count, const NP& np = NP())
+template <class Mesh, class NP = CGAL::parameters::Default_named_parameters, class Tag = CGAL::Sequential_tag>
+std::vector<std::size_t> segment(const Mesh& mesh, std::size_t& count, const NP& np = NP(), Tag = Tag())
 {
   using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
   std::map<face_descriptor, std::size_t> ids;
-  count = ms::segmentation_via_saliency_values(mesh, boost::make_assoc_property_map(ids), np);
+  count = ms::segmentation_via_saliency_values<Tag>(mesh, boost::make_assoc_property_map(ids), np);
   std::vector<std::size_t> out;
   for(auto f : faces(mesh)) out.push_back(ids.at(f));
   return out;
@@ -508,6 +508,45 @@ BOOST_AUTO_TEST_CASE(segmentation_is_deterministic_and_mesh_types_agree)
   BOOST_TEST(c1 == c3);
   BOOST_TEST(a == b);
   BOOST_TEST(a == p);
+}
+
+// The parallel tags run the mesh copy and the saliency on TBB's threads (when linked): the ids
+// are those of the sequential call, on both mesh types and through every entry point.
+BOOST_AUTO_TEST_CASE(parallel_tags_give_the_sequential_ids)
+{
+  const Shape shape = ms::make_default_shape(); // above the size where the loops go parallel
+  const CGAL::parameters::Default_named_parameters none;
+  std::size_t c_seq = 0, c_par = 0, c_poly = 0;
+  const auto sm = to_mesh<Surface_mesh>(shape);
+  const auto poly = to_mesh<Polyhedron>(shape);
+  const auto sequential = segment(sm, c_seq);
+  BOOST_TEST(segment(sm, c_par, none, CGAL::Parallel_if_available_tag()) == sequential, boost::test_tools::per_element());
+  BOOST_TEST(segment(poly, c_poly, none, CGAL::Parallel_if_available_tag()) == sequential,
+             boost::test_tools::per_element());
+  BOOST_TEST(c_par == c_seq);
+  BOOST_TEST(c_poly == c_seq);
+#ifdef CGAL_LINKED_WITH_TBB
+  std::size_t c_tbb = 0;
+  BOOST_TEST(segment(poly, c_tbb, none, CGAL::Parallel_tag()) == sequential, boost::test_tools::per_element());
+#endif
+
+  auto saliency = get(CGAL::dynamic_vertex_property_t<double>(), poly);
+  ms::vertex_saliency_values(poly, saliency);
+  auto ids = get(CGAL::dynamic_face_property_t<std::size_t>(), poly);
+  BOOST_TEST(ms::segmentation_from_saliency_values<CGAL::Parallel_if_available_tag>(poly, saliency, ids) == c_seq);
+  std::vector<std::size_t> from;
+  for(auto f : faces(poly)) from.push_back(get(ids, f));
+  BOOST_TEST(from == sequential, boost::test_tools::per_element());
+
+  const auto hierarchy = ms::segmentation_hierarchy_via_saliency_values<CGAL::Parallel_if_available_tag>(poly);
+  const auto hierarchy_from = ms::segmentation_hierarchy_from_saliency_values<CGAL::Parallel_if_available_tag>(poly, saliency);
+  for(const auto* h : {&hierarchy, &hierarchy_from})
+  {
+    BOOST_TEST(h->segments(poly, ids, c_seq) == c_seq);
+    std::vector<std::size_t> level;
+    for(auto f : faces(poly)) level.push_back(get(ids, f));
+    BOOST_TEST(level == sequential, boost::test_tools::per_element());
+  }
 }
 
 // Concave creases are told from convex ones by the mesh's orientation, not by the faces' own:

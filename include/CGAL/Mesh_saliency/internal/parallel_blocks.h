@@ -13,9 +13,11 @@
 
 #include <CGAL/license/Mesh_saliency.h>
 
+#include <CGAL/tags.h>
 #include <CGAL/use.h>
 
 #include <cstddef>
+#include <type_traits>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <functional>
@@ -27,6 +29,18 @@
 namespace CGAL {
 namespace Mesh_saliency {
 namespace internal {
+
+// Whether a public function's ConcurrencyTag asks for TBB's threads; CGAL::Parallel_tag without
+// TBB does not compile (CGAL::Parallel_if_available_tag falls back to one thread).
+template <class ConcurrencyTag>
+constexpr bool runs_in_parallel()
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "CGAL::Parallel_tag needs TBB; use CGAL::Parallel_if_available_tag to fall back to sequential");
+#endif
+  return std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+}
 
 // Below this many elements a loop stays sequential: starting the threads would cost more.
 constexpr std::size_t minimum_parallel_size = 4096;
