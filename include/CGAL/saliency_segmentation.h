@@ -150,8 +150,8 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   on the fifth), see `benchmark/README.md`; they are not tuned to any model or category.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
-          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy runs on TBB's threads;
-          the segmentation's steps run on one (each cut starts from what the previous cuts left).
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy and the salient features run on
+          TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
           The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
@@ -252,9 +252,9 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_from_saliency_values";
-  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  const internal::Mesh_arrays mesh =
-      internal::make_mesh_arrays(tm, np, name, internal::runs_in_parallel<ConcurrencyTag>());
+  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  settings.parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, settings.parallel);
   const std::vector<double> values = internal::saliency_by_index(tm, mesh, saliency, np, name);
   return internal::segment_with_saliency(tm, mesh, values, segment_ids, settings, np, nullptr);
 }
@@ -267,9 +267,9 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
   Takes the named parameters of both.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
-          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy and the vertex
-          saliency run on TBB's threads; the segmentation's steps run on one (each cut starts from
-          what the previous cuts left). The ids are the same whichever is chosen.
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the vertex
+          saliency and the salient features run on TBB's threads; the growth and the cuts run on one
+          (each starts from what the previous cuts left). The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam FaceSegmentMap a model of `WritablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value
@@ -292,8 +292,9 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
                                              const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_via_saliency_values";
-  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
   constexpr bool parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  settings.parallel = parallel;
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
   internal::Vertex_factors factors;
   const std::vector<double> saliency = internal::compute_vertex_saliency(mesh, settings.saliency, factors, parallel);
@@ -311,8 +312,8 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
   `segmentation_from_saliency_values()` writes with the same parameters.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
-          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy runs on TBB's threads;
-          the segmentation's steps run on one (each cut starts from what the previous cuts left).
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy and the salient features run on
+          TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
           The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
@@ -335,9 +336,9 @@ Segmentation_hierarchy segmentation_hierarchy_from_saliency_values(
     const TriangleMesh& tm, VertexSaliencyMap saliency, const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_from_saliency_values";
-  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  const internal::Mesh_arrays mesh =
-      internal::make_mesh_arrays(tm, np, name, internal::runs_in_parallel<ConcurrencyTag>());
+  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  settings.parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, settings.parallel);
   internal::Segment_hierarchy_data data;
   internal::build_segment_hierarchy(mesh, internal::saliency_by_index(tm, mesh, saliency, np, name), settings, data);
   return Segmentation_hierarchy(std::move(data));
@@ -369,8 +370,9 @@ Segmentation_hierarchy segmentation_hierarchy_via_saliency_values(
     const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_via_saliency_values";
-  const internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
+  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
   constexpr bool parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  settings.parallel = parallel;
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
   internal::Vertex_factors factors;
   internal::Segment_hierarchy_data data;

@@ -510,8 +510,9 @@ BOOST_AUTO_TEST_CASE(segmentation_is_deterministic_and_mesh_types_agree)
   BOOST_TEST(a == p);
 }
 
-// The parallel tags run the mesh copy and the saliency on TBB's threads (when linked): the ids
-// are those of the sequential call, on both mesh types and through every entry point.
+// The parallel tags run the mesh copy, the saliency and the features on TBB's threads (when
+// linked): the ids are those of the sequential call, on both mesh types and through every entry
+// point.
 BOOST_AUTO_TEST_CASE(parallel_tags_give_the_sequential_ids)
 {
   const Shape shape = ms::make_default_shape(); // above the size where the loops go parallel
@@ -688,14 +689,15 @@ BOOST_AUTO_TEST_CASE(features_are_the_thresholded_local_maxima)
 BOOST_AUTO_TEST_CASE(features_are_the_maxima_of_their_ring_whatever_the_values)
 {
   // random values (with ties) against the definition: above the threshold and the largest of
-  // the 3-ring, ties to the smaller index
-  const Shape shape = grid(16, 16, 1.0, [](double x, double y) { return 0.1 * std::sin(x) * std::cos(y); });
+  // the 3-ring, ties to the smaller index; sequential and, above the size where the loops go
+  // parallel (5,041 vertices), on TBB's threads when linked
+  const Shape shape = grid(70, 70, 1.0, [](double x, double y) { return 0.1 * std::sin(x) * std::cos(y); });
   const auto mesh = to_mesh<Surface_mesh>(shape);
   const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
   std::mt19937 random(7);
   std::uniform_int_distribution<int> level(0, 20);
   msi::K_ring ring(arrays);
-  for(int trial = 0; trial < 5; ++trial)
+  for(int trial = 0; trial < 3; ++trial)
   {
     std::vector<double> s(arrays.number_of_vertices);
     for(double& value : s) value = 0.05 * level(random);
@@ -714,6 +716,7 @@ BOOST_AUTO_TEST_CASE(features_are_the_maxima_of_their_ring_whatever_the_values)
       }
       BOOST_TEST(!expected.empty());
       BOOST_TEST(msi::salient_features(arrays, s, 0.3, rings) == expected, boost::test_tools::per_element());
+      BOOST_TEST(msi::salient_features(arrays, s, 0.3, rings, true) == expected, boost::test_tools::per_element());
     }
   }
 }

@@ -13,6 +13,7 @@
 
 #include <CGAL/license/Mesh_saliency.h>
 
+#include <CGAL/Mesh_saliency/internal/parallel_blocks.h>
 #include <CGAL/Mesh_saliency/internal/rings.h>
 
 #include <vector>
@@ -23,38 +24,37 @@ namespace internal {
 
 // Salient feature points (paper §5.1, Alg. 1 lines 1-5): the vertices whose saliency
 // exceeds `threshold` and is the maximum over their `rings`-ring. Ties on a plateau go to the
-// smallest index, so that a flat maximum gives one feature, not many.
+// smallest index, so that a flat maximum gives one feature, not many. In increasing order;
+// with `parallel`, the vertices are tested on TBB's threads (the same features).
 inline std::vector<Index> salient_features(const Mesh_arrays& mesh, const std::vector<double>& saliency,
-                                           double threshold, unsigned rings = 3)
+                                           double threshold, unsigned rings = 3, bool parallel = false)
 {
-  std::vector<Index> features;
-  K_ring ring(mesh);
-  for(std::size_t v = 0; v < mesh.number_of_vertices; ++v)
-  {
-    if(!(saliency[v] > threshold) || mesh.vertex_faces.size(v) == 0)
-      continue;
-    // Most vertices have a neighbour that beats them: the 1-ring, a part of the ring, tells
-    // without collecting it.
-    bool beaten = false;
-    for(std::size_t j = mesh.vertex_neighbors.begin(v); j < mesh.vertex_neighbors.end(v) && !beaten; ++j)
-    {
-      const Index u = mesh.vertex_neighbors.items[j];
-      beaten = saliency[u] > saliency[v] || (saliency[u] == saliency[v] && u < v);
-    }
-    if(beaten && rings > 0)
-      continue;
-    ring.collect(v, rings);
-    bool is_maximum = true;
-    for(std::size_t i = 1; i < ring.number_of_crowns() && is_maximum; ++i)
-      for(const Index* u = ring.crown_begin(i); u != ring.crown_end(i); ++u)
-        if(saliency[*u] > saliency[v] || (saliency[*u] == saliency[v] && *u < v))
+  auto beats = [&](Index u, std::size_t v) { return saliency[u] > saliency[v] || (saliency[u] == saliency[v] && u < v); };
+  std::vector<char> is_feature(mesh.number_of_vertices, 0);
+  for_each_block_with_workspace(
+      mesh.number_of_vertices, parallel, [&] { return K_ring(mesh); },
+      [&](K_ring& ring, std::size_t first, std::size_t last) {
+        for(std::size_t v = first; v < last; ++v)
         {
-          is_maximum = false;
-          break;
+          if(!(saliency[v] > threshold) || mesh.vertex_faces.size(v) == 0)
+            continue;
+          // Most vertices have a neighbour that beats them: the 1-ring, a part of the ring, tells
+          // without collecting it.
+          bool beaten = false;
+          for(std::size_t j = mesh.vertex_neighbors.begin(v); j < mesh.vertex_neighbors.end(v) && !beaten; ++j)
+            beaten = beats(mesh.vertex_neighbors.items[j], v);
+          if(beaten && rings > 0)
+            continue;
+          ring.collect(v, rings);
+          for(std::size_t i = 1; i < ring.number_of_crowns() && !beaten; ++i)
+            for(const Index* u = ring.crown_begin(i); u != ring.crown_end(i) && !beaten; ++u)
+              beaten = beats(*u, v);
+          is_feature[v] = !beaten;
         }
-    if(is_maximum)
-      features.push_back(Index(v));
-  }
+      });
+  std::vector<Index> features;
+  for(std::size_t v = 0; v < mesh.number_of_vertices; ++v)
+    if(is_feature[v]) features.push_back(Index(v));
   return features;
 }
 

@@ -70,7 +70,7 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
   std::vector<Index> features;
   {
     Phase_clock clock(time.features);
-    features = salient_features(mesh, saliency, settings.saliency_threshold);
+    features = salient_features(mesh, saliency, settings.saliency_threshold, 3, settings.parallel);
   }
 
   // Area-weighted centroid of the remainder, kept up to date as parts are taken out of it.
