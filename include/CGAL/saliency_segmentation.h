@@ -150,8 +150,8 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   on the fifth), see `benchmark/README.md`; they are not tuned to any model or category.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
-          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy and the salient features run on
-          TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the salient features and the
+          noise step's smoothing run on TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
           The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
@@ -268,7 +268,7 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
           `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the vertex
-          saliency and the salient features run on TBB's threads; the growth and the cuts run on one
+          saliency, the salient features and the noise step's smoothing run on TBB's threads; the growth and the cuts run on one
           (each starts from what the previous cuts left). The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam FaceSegmentMap a model of `WritablePropertyMap` with
@@ -312,8 +312,8 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
   `segmentation_from_saliency_values()` writes with the same parameters.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
-          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy and the salient features run on
-          TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the salient features and the
+          noise step's smoothing run on TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
           The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with

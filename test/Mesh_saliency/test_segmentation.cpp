@@ -156,6 +156,11 @@ BOOST_AUTO_TEST_CASE(normal_noise_is_smoothed_away_and_the_parts_stay)
   BOOST_TEST(pairs >= 6u);
   BOOST_TEST(pairs <= unsigned(noise.smoothing_factor * noise.maximum_iterations) + 3u);
   BOOST_TEST(smoothed.number_of_faces == noisy_arrays.number_of_faces);
+  msi::Mesh_arrays smoothed_in_parallel; // the parallel passes move the vertices to the same points
+  BOOST_TEST(msi::smooth_noisy_mesh(noisy_arrays, noise, smoothed_in_parallel, true) == pairs);
+  BOOST_TEST((smoothed_in_parallel.points == smoothed.points));
+  BOOST_TEST(smoothed_in_parallel.face_areas == smoothed.face_areas, boost::test_tools::per_element());
+  BOOST_TEST(smoothed_in_parallel.total_area == smoothed.total_area);
 
   for(const Shape* shape : {&clean, &noisy})
   {
@@ -510,9 +515,9 @@ BOOST_AUTO_TEST_CASE(segmentation_is_deterministic_and_mesh_types_agree)
   BOOST_TEST(a == p);
 }
 
-// The parallel tags run the mesh copy, the saliency and the features on TBB's threads (when
-// linked): the ids are those of the sequential call, on both mesh types and through every entry
-// point.
+// The parallel tags run the mesh copy, the saliency, the features and the noise step's passes on
+// TBB's threads (when linked): the ids are those of the sequential call, on both mesh types and
+// through every entry point.
 BOOST_AUTO_TEST_CASE(parallel_tags_give_the_sequential_ids)
 {
   const Shape shape = ms::make_default_shape(); // above the size where the loops go parallel

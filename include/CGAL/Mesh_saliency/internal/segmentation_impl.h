@@ -52,7 +52,7 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
   bool noisy = false;
   {
     Phase_clock clock(time.features);
-    noisy = smooth_noisy_mesh(input_mesh, settings.noise, smoothed_mesh) > 0;
+    noisy = smooth_noisy_mesh(input_mesh, settings.noise, smoothed_mesh, settings.parallel) > 0;
   }
   const Mesh_arrays& mesh = noisy ? smoothed_mesh : input_mesh;
   const std::size_t n = mesh.number_of_faces;

@@ -33,17 +33,21 @@ namespace Mesh_saliency {
 namespace internal {
 
 // The face normals and areas, the total area, the vertex normals and the orientation, from the
-// points (after they moved).
-inline void update_geometry(Mesh_arrays& m)
+// points (after they moved); per face and per vertex on TBB's threads if `parallel`, the sums in
+// face order either way.
+inline void update_geometry(Mesh_arrays& m, bool parallel)
 {
+  for_each_block(m.number_of_faces, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t f = first; f < last; ++f)
+    {
+      const auto& fv = m.face_vertices[f];
+      set_face_normal_and_area(m, f, cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]));
+    }
+  });
   m.total_area = 0;
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
-  {
-    const auto& fv = m.face_vertices[f];
-    set_face_normal_and_area(m, f, cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]));
     m.total_area += m.face_areas[f];
-  }
-  set_vertex_normals(m, false);
+  set_vertex_normals(m, parallel);
   m.orientation = outward_orientation(m);
 }
 
@@ -69,25 +73,29 @@ inline Vec3 neighbour_mean(const Mesh_arrays& m, std::size_t v)
 
 // `iterations` lambda|mu pairs with the umbrella operator (lambda = 0.5, mu = -0.53: the
 // pass band of Taubin 1995), the vertices `on_border` kept; then the normals and areas again.
-inline void taubin_smoothing(Mesh_arrays& m, unsigned iterations, const std::vector<char>& on_border)
+// Each step moves every vertex from the points before it, so that the vertices can move on
+// TBB's threads (`parallel`) with the same result.
+inline void taubin_smoothing(Mesh_arrays& m, unsigned iterations, const std::vector<char>& on_border,
+                             bool parallel = false)
 {
   if(iterations == 0)
     return;
-  std::vector<Vec3> moved(m.number_of_vertices);
+  Array<Vec3> moved(m.number_of_vertices); // every element written before it is read
   auto step = [&](double factor) {
-    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-      moved[v] = m.vertex_neighbors.size(v) == 0 || on_border[v]
-                     ? m.points[v]
-                     : m.points[v] + factor * (neighbour_mean(m, v) - m.points[v]);
-    for(std::size_t v = 0; v < m.number_of_vertices; ++v)
-      m.points[v] = moved[v];
+    for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+      for(std::size_t v = first; v < last; ++v)
+        moved[v] = m.vertex_neighbors.size(v) == 0 || on_border[v]
+                       ? m.points[v]
+                       : m.points[v] + factor * (neighbour_mean(m, v) - m.points[v]);
+    });
+    m.points.swap(moved);
   };
   for(unsigned i = 0; i < iterations; ++i)
   {
     step(0.5);
     step(-0.53);
   }
-  update_geometry(m);
+  update_geometry(m, parallel);
 }
 
 // How rough the surface is at the scale of its edges: the median, over the vertices not on a
@@ -158,7 +166,8 @@ struct Noise_settings
 // Returns the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy.
 // Linear in the mesh's size: each pair and each roughness is one pass, and there are at most
 // smoothing_factor * maximum_iterations + 3 pairs.
-inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings& settings, Mesh_arrays& smoothed)
+inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings& settings, Mesh_arrays& smoothed,
+                                  bool parallel = false)
 {
   smoothed = Mesh_arrays();
   if(!std::isfinite(settings.detection) || mesh.number_of_faces == 0)
@@ -169,7 +178,7 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
     return 0;
   const unsigned probe = 3;
   smoothed = mesh;
-  taubin_smoothing(smoothed, probe, on_border);
+  taubin_smoothing(smoothed, probe, on_border, parallel);
   double current = roughness(smoothed, on_border);
   if(!(initial - current > settings.detection))
   {
@@ -179,12 +188,12 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   unsigned done = probe;
   while(done < settings.maximum_iterations && current > settings.roughness)
   {
-    taubin_smoothing(smoothed, 1, on_border);
+    taubin_smoothing(smoothed, 1, on_border, parallel);
     ++done;
     current = roughness(smoothed, on_border);
   }
   const unsigned more = unsigned(std::lround((settings.smoothing_factor - 1) * double(done)));
-  taubin_smoothing(smoothed, more, on_border);
+  taubin_smoothing(smoothed, more, on_border, parallel);
   return done + more;
 }
 
