@@ -31,12 +31,14 @@ namespace Mesh_saliency {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-template <class NamedParameters>
+// The settings of a public function's named parameters; `parallel` from its ConcurrencyTag.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class NamedParameters>
 Segmentation_settings segmentation_settings(const NamedParameters& np, const char* function_name)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   Segmentation_settings s;
+  s.parallel = runs_in_parallel<ConcurrencyTag>();
   s.saliency = saliency_settings(np, function_name);
   s.saliency_threshold = choose_parameter(get_parameter(np, internal_np::saliency_threshold), s.saliency_threshold);
   s.minimum_part_size = choose_parameter(get_parameter(np, internal_np::minimum_part_size), s.minimum_part_size);
@@ -150,9 +152,10 @@ std::size_t segment_with_saliency(const TriangleMesh& tm, const internal::Mesh_a
   on the fifth), see `benchmark/README.md`; they are not tuned to any model or category.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
-          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the salient features and the
-          noise step's smoothing run on TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
-          The ids are the same whichever is chosen.
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the salient
+          features and the noise step's smoothing run on TBB's threads; the growth and the cuts
+          run on one (each starts from what the previous cuts left). The ids are the same
+          whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
@@ -252,8 +255,7 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_from_saliency_values";
-  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  settings.parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  const internal::Segmentation_settings settings = internal::segmentation_settings<ConcurrencyTag>(np, name);
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, settings.parallel);
   const std::vector<double> values = internal::saliency_by_index(tm, mesh, saliency, np, name);
   return internal::segment_with_saliency(tm, mesh, values, segment_ids, settings, np, nullptr);
@@ -268,8 +270,9 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
           `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the vertex
-          saliency, the salient features and the noise step's smoothing run on TBB's threads; the growth and the cuts run on one
-          (each starts from what the previous cuts left). The ids are the same whichever is chosen.
+          saliency, the salient features and the noise step's smoothing run on TBB's threads; the
+          growth and the cuts run on one (each starts from what the previous cuts left). The ids
+          are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam FaceSegmentMap a model of `WritablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value
@@ -292,12 +295,10 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
                                              const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_via_saliency_values";
-  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  constexpr bool parallel = internal::runs_in_parallel<ConcurrencyTag>();
-  settings.parallel = parallel;
-  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
+  const internal::Segmentation_settings settings = internal::segmentation_settings<ConcurrencyTag>(np, name);
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, settings.parallel);
   internal::Vertex_factors factors;
-  const std::vector<double> saliency = internal::compute_vertex_saliency(mesh, settings.saliency, factors, parallel);
+  const std::vector<double> saliency = internal::compute_vertex_saliency(mesh, settings.saliency, factors, settings.parallel);
   return internal::segment_with_saliency(tm, mesh, saliency, segment_ids, settings, np, nullptr);
 }
 
@@ -312,9 +313,10 @@ std::size_t segmentation_via_saliency_values(const TriangleMesh& tm, FaceSegment
   `segmentation_from_saliency_values()` writes with the same parameters.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
-          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the salient features and the
-          noise step's smoothing run on TBB's threads; the growth and the cuts run on one (each starts from what the previous cuts left).
-          The ids are the same whichever is chosen.
+          `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the salient
+          features and the noise step's smoothing run on TBB's threads; the growth and the cuts
+          run on one (each starts from what the previous cuts left). The ids are the same
+          whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam VertexSaliencyMap a model of `ReadablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and `double` as value
@@ -336,8 +338,7 @@ Segmentation_hierarchy segmentation_hierarchy_from_saliency_values(
     const TriangleMesh& tm, VertexSaliencyMap saliency, const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_from_saliency_values";
-  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  settings.parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  const internal::Segmentation_settings settings = internal::segmentation_settings<ConcurrencyTag>(np, name);
   const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, settings.parallel);
   internal::Segment_hierarchy_data data;
   internal::build_segment_hierarchy(mesh, internal::saliency_by_index(tm, mesh, saliency, np, name), settings, data);
@@ -370,13 +371,11 @@ Segmentation_hierarchy segmentation_hierarchy_via_saliency_values(
     const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
 {
   const char* name = "CGAL::Mesh_saliency::segmentation_hierarchy_via_saliency_values";
-  internal::Segmentation_settings settings = internal::segmentation_settings(np, name);
-  constexpr bool parallel = internal::runs_in_parallel<ConcurrencyTag>();
-  settings.parallel = parallel;
-  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, parallel);
+  const internal::Segmentation_settings settings = internal::segmentation_settings<ConcurrencyTag>(np, name);
+  const internal::Mesh_arrays mesh = internal::make_mesh_arrays(tm, np, name, settings.parallel);
   internal::Vertex_factors factors;
   internal::Segment_hierarchy_data data;
-  internal::build_segment_hierarchy(mesh, internal::compute_vertex_saliency(mesh, settings.saliency, factors, parallel),
+  internal::build_segment_hierarchy(mesh, internal::compute_vertex_saliency(mesh, settings.saliency, factors, settings.parallel),
                                     settings, data);
   return Segmentation_hierarchy(std::move(data));
 }

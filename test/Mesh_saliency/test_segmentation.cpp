@@ -706,7 +706,7 @@ BOOST_AUTO_TEST_CASE(features_are_the_maxima_of_their_ring_whatever_the_values)
   {
     std::vector<double> s(arrays.number_of_vertices);
     for(double& value : s) value = 0.05 * level(random);
-    for(unsigned rings : {1u, 2u, 3u})
+    for(unsigned rings : {0u, 1u, 2u, 3u})
     {
       std::vector<msi::Index> expected;
       for(std::size_t v = 0; v < s.size(); ++v)

@@ -17,7 +17,6 @@
 #include <CGAL/Mesh_saliency/internal/flow_network.h>
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
 
-
 #include <algorithm>
 #include <cmath>
 #include <vector>

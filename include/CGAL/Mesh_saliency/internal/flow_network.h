@@ -20,7 +20,6 @@
 #include <boost/iterator/counting_iterator.hpp>
 #include <boost/property_map/property_map.hpp>
 
-#include <cstdint>
 #include <utility>
 #include <vector>
 

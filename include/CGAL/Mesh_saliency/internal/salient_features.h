@@ -38,17 +38,20 @@ inline std::vector<Index> salient_features(const Mesh_arrays& mesh, const std::v
         {
           if(!(saliency[v] > threshold) || mesh.vertex_faces.size(v) == 0)
             continue;
-          // Most vertices have a neighbour that beats them: the 1-ring, a part of the ring, tells
-          // without collecting it.
           bool beaten = false;
-          for(std::size_t j = mesh.vertex_neighbors.begin(v); j < mesh.vertex_neighbors.end(v) && !beaten; ++j)
-            beaten = beats(mesh.vertex_neighbors.items[j], v);
-          if(beaten && rings > 0)
-            continue;
-          ring.collect(v, rings);
-          for(std::size_t i = 1; i < ring.number_of_crowns() && !beaten; ++i)
-            for(const Index* u = ring.crown_begin(i); u != ring.crown_end(i) && !beaten; ++u)
-              beaten = beats(*u, v);
+          if(rings > 0)
+          {
+            // Most vertices have a neighbour that beats them: the 1-ring (the first crown) tells
+            // without collecting the ring.
+            for(std::size_t j = mesh.vertex_neighbors.begin(v); j < mesh.vertex_neighbors.end(v) && !beaten; ++j)
+              beaten = beats(mesh.vertex_neighbors.items[j], v);
+            if(beaten)
+              continue;
+            ring.collect(v, rings);
+            for(std::size_t i = 2; i < ring.number_of_crowns() && !beaten; ++i)
+              for(const Index* u = ring.crown_begin(i); u != ring.crown_end(i) && !beaten; ++u)
+                beaten = beats(*u, v);
+          }
           is_feature[v] = !beaten;
         }
       });
