@@ -183,10 +183,9 @@ BOOST_AUTO_TEST_CASE(normal_noise_is_smoothed_away_and_the_parts_stay)
   BOOST_TEST(msi::segment_mesh(noisy_arrays, saliency, unhandled, segment_of) > 5u);
 }
 
-// A fuzzy region deeper than maximum_band_depth is cut in passes of bands centred on the
-// previous cut: with bands of 4 rings on a mesh whose region is about 18 rings deep, the limbs
-// are still cut at their creases.
-BOOST_AUTO_TEST_CASE(a_deep_fuzzy_region_is_cut_in_passes)
+// A fuzzy region deeper than maximum_band_depth is cut coarse to fine: with that depth at 4
+// rings, on a mesh whose region is about 18 rings deep, the limbs are still cut at their creases.
+BOOST_AUTO_TEST_CASE(a_deep_fuzzy_region_is_cut_coarse_to_fine)
 {
   const Shape shape = ms::make_limbed_sphere(5, four_limbs);
   const auto mesh = to_mesh<Surface_mesh>(shape);
@@ -942,6 +941,48 @@ BOOST_FIXTURE_TEST_CASE(minimum_cut_moves_a_jagged_boundary_onto_the_crease, Lim
   BOOST_TEST(error(smoothed) < 0.01);
   BOOST_TEST(length_after == length_crease, boost::test_tools::tolerance(0.05));
   BOOST_TEST(strength_after == strength_crease, boost::test_tools::tolerance(0.05));
+}
+
+// The coarse cut of a deep fuzzy region (Part_cutter) on clusters of faces, then the fine cut
+// of a band around it: the same crease as the cut of every face, on a graph several times smaller.
+BOOST_FIXTURE_TEST_CASE(a_coarse_cut_then_a_fine_band_find_the_crease, Limb_fixture)
+{
+  std::vector<char> in_part(arrays.number_of_faces, 0);
+  std::vector<msi::Index> part;
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+    if(shape.part_of_triangle[f] == 1) { in_part[f] = 1; part.push_back(msi::Index(f)); }
+  // the limb and every body face within three rings of it
+  for(int ring = 0; ring < 3; ++ring)
+  {
+    std::vector<msi::Index> add;
+    for(msi::Index f : part)
+      for(msi::Index g : arrays.face_neighbors[f])
+        if(!in_part[g]) add.push_back(g);
+    for(msi::Index g : add)
+      if(!in_part[g]) { in_part[g] = 1; part.push_back(g); }
+  }
+  const auto all = [](msi::Index) { return true; };
+  msi::Boundary_cut_workspace cut;
+  msi::Graph_cut_settings fine_settings{8};
+  std::vector<char> in = in_part;
+  const auto fine = msi::smooth_part_boundary(arrays, graph, workspace, cut, part, in, all, fine_settings);
+  const std::size_t fine_nodes = cut.network.number_of_nodes();
+  for(msi::Index f : fine) in[f] = 0;
+
+  msi::Graph_cut_settings coarse_settings{8};
+  coarse_settings.cluster_radius = 3;
+  in = in_part;
+  const auto coarse = msi::smooth_part_boundary(arrays, graph, workspace, cut, part, in, all, coarse_settings);
+  const std::size_t coarse_nodes = cut.network.number_of_nodes();
+  const auto refined = msi::smooth_part_boundary(arrays, graph, workspace, cut, coarse, in, all, msi::Graph_cut_settings{6});
+  BOOST_TEST_MESSAGE("misplaced faces: before " << error(part) << ", fine cut " << error(fine) << ", coarse "
+                     << error(coarse) << ", refined " << error(refined) << "; flow nodes " << fine_nodes << " and "
+                     << coarse_nodes);
+  BOOST_TEST(error(part) > 0.1);
+  BOOST_TEST(error(fine) < 0.01);
+  BOOST_TEST(error(coarse) < 0.1);
+  BOOST_TEST(error(refined) < 0.01);
+  BOOST_TEST(coarse_nodes * 3 < fine_nodes);
 }
 
 BOOST_AUTO_TEST_CASE(a_part_thinner_than_the_fuzzy_region_keeps_its_inner_half)

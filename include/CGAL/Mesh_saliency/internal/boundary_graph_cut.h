@@ -35,6 +35,11 @@ struct Graph_cut_settings
   // (the fuzzy depth, or the part's own depth if it is thinner) are all source terminals;
   // 1: that ring alone.
   double inner_terminal_fraction = 1.0;
+  // 0: one flow node per fuzzy face. Otherwise the fuzzy faces are gathered into connected
+  // clusters of at most this many rings around their first face, on one side of the
+  // boundary, and each cluster is one node: a coarse cut, whose boundary runs between
+  // clusters (see Part_cutter).
+  unsigned cluster_radius = 0;
 };
 
 // Scratch space of the boundary cuts, kept for all the cuts of a segmentation (see
@@ -42,7 +47,7 @@ struct Graph_cut_settings
 struct Boundary_cut_workspace
 {
   enum Role : char { NONE = 0, FUZZY, SOURCE, SINK };
-  struct Fuzzy_arc { Index u, v; Edge_geometry e; };
+  struct Fuzzy_arc { Index u, v; Role to; Edge_geometry e; }; // faces u and v, or u and a terminal
   std::vector<Index> inner_boundary, outer_boundary, fuzzy, kept, piece;
   std::vector<std::pair<Index, Index>> reached;
   std::vector<std::pair<Index, Role>> roles;
@@ -126,8 +131,8 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
     if(role == Role::FUZZY && node_of.insert(f, Index(fuzzy.size())))
       fuzzy.push_back(f);
   }
-
-  const Index source_node = Index(fuzzy.size()), sink_node = Index(fuzzy.size() + 1);
+  // every edge of the fuzzy region once, fuzzy face to fuzzy face or to a terminal
+  const auto distance = [&](const Edge_geometry& e) { return (e.concave ? 1.0 : settings.convex_eta) * e.one_minus_cos; };
   std::vector<Boundary_cut_workspace::Fuzzy_arc>& arcs = cut.arcs;
   arcs.clear();
   double distance_sum = 0;
@@ -137,21 +142,60 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
       const Index g = mesh.face_neighbors[f][side];
       if(g == no_index) continue;
       if(!role_of.contains(g)) continue;
-      const char role = role_of.at(g);
+      const Role role = Role(role_of.at(g));
       if(role == Role::FUZZY && g < f) continue; // each fuzzy-fuzzy edge once
-      const Index v = role == Role::FUZZY ? node_of.at(g) : (role == Role::SOURCE ? source_node : sink_node);
-      arcs.push_back({node_of.at(f), v, edge_geometry(mesh, f, side)});
-      distance_sum += (arcs.back().e.concave ? 1.0 : settings.convex_eta) * arcs.back().e.one_minus_cos;
+      arcs.push_back({f, g, role, edge_geometry(mesh, f, side)});
+      distance_sum += distance(arcs.back().e);
     }
   const double mean_distance = arcs.empty() ? 0.0 : distance_sum / double(arcs.size());
+
+  std::size_t number_of_nodes = fuzzy.size();
+  if(settings.cluster_radius > 0)
+  {
+    // node_of becomes each fuzzy face's cluster: grown breadth-first from the first face not
+    // in one yet, over faces on the same side of the boundary, never across an edge more
+    // concave than the mean, so that the coarse cut can still run along the creases
+    number_of_nodes = 0;
+    workspace.mark.clear();
+    std::vector<std::pair<Index, Index>>& queue = cut.reached;
+    for(Index f : fuzzy)
+    {
+      if(!workspace.mark.insert(f))
+        continue;
+      const bool inside = in_part[f];
+      const Index cluster = Index(number_of_nodes++);
+      node_of.insert(f, cluster);
+      queue.assign(1, {f, 0});
+      for(std::size_t head = 0; head < queue.size(); ++head)
+      {
+        const auto [h, depth] = queue[head];
+        if(depth >= Index(settings.cluster_radius))
+          continue;
+        for(int side = 0; side < 3; ++side)
+        {
+          const Index g = mesh.face_neighbors[h][side];
+          if(g == no_index || workspace.mark.contains(g) || !role_of.contains(g) || role_of.at(g) != Role::FUZZY ||
+             bool(in_part[g]) != inside || distance(edge_geometry(mesh, h, side)) > mean_distance)
+            continue;
+          workspace.mark.insert(g);
+          node_of.insert(g, cluster);
+          queue.emplace_back(g, depth + 1);
+        }
+      }
+    }
+  }
+
+  const Index source_node = Index(number_of_nodes), sink_node = Index(number_of_nodes + 1);
   Flow_network& network = cut.network;
-  network.clear(fuzzy.size() + 2);
+  network.clear(number_of_nodes + 2);
   for(const auto& a : arcs)
   {
-    const double d = (a.e.concave ? 1.0 : settings.convex_eta) * a.e.one_minus_cos;
-    const double c = a.e.length / (1.0 + (mean_distance > 0 ? d / mean_distance : 0.0));
-    const Index from = (a.v == source_node) ? a.v : a.u, to = (a.v == source_node) ? a.u : a.v;
-    const bool terminal = (a.v == source_node || a.v == sink_node);
+    const Index u = node_of.at(a.u);
+    const Index v = a.to == Role::FUZZY ? node_of.at(a.v) : (a.to == Role::SOURCE ? source_node : sink_node);
+    if(settings.cluster_radius > 0 && u == v) continue; // inside one cluster
+    const double c = a.e.length / (1.0 + (mean_distance > 0 ? distance(a.e) / mean_distance : 0.0));
+    const Index from = (v == source_node) ? v : u, to = (v == source_node) ? u : v;
+    const bool terminal = a.to != Role::FUZZY;
     network.add_arc_pair(from, to, c, terminal ? 0.0 : c);
   }
   std::vector<char>& in_source_side = cut.source_side;

@@ -46,7 +46,7 @@ struct Segmentation_settings
   unsigned fuzzy_region_depth = 0;       // face rings; 0: automatic, fuzzy_region_width of the mesh's size
   double fuzzy_region_width = 0.2;       // automatic depth: this times sqrt(surface area), in mean edge lengths
   double sliver_fraction = 0.005;        // segments below this fraction of the surface area join a neighbour
-  unsigned maximum_band_depth = 64;      // deeper fuzzy regions are cut in several passes
+  unsigned maximum_band_depth = 64;      // deeper fuzzy regions are cut coarse to fine (Part_cutter)
   std::size_t maximum_iteration_depth = 64;
   bool parallel = false;                 // the features and the noise step's passes on TBB's threads (the same ids)
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;

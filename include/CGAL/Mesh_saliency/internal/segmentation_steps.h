@@ -71,10 +71,13 @@ inline void flag_vertices(const Mesh_arrays& mesh, const std::vector<Index>& fac
 
 // The two steps of one iteration of the segmentation, on the faces that `available` allows:
 // saliency-optimised region growing from a seed vertex, then the minimum cut of the grown
-// part's boundary. A fuzzy region deeper than `maximum_band_depth` rings is not cut at once
-// (the max flow grows faster than the band): the cut runs on bands of that depth, each
-// centred on the previous cut, as many times as it takes to cover the full depth, or until
-// the boundary stays put.
+// part's boundary. A fuzzy region deeper than `maximum_band_depth` rings is cut coarse to
+// fine: the max flow costs more than the region's size (its augmenting paths lengthen with
+// the depth), and on a fine mesh most of that region is far from where the cut ends up. First
+// a cut of the whole region with clusters of faces as its nodes (radius r = 1.4 times the
+// cube root of the depth, 7 rings at 149), then a cut of the faces within 2 r rings of that
+// coarse boundary, which brings it onto the mesh's own edges: the max flow then works on a
+// graph r^2 times smaller than the region plus a band of depth 4 r along the boundary.
 class Part_cutter
 {
 public:
@@ -87,8 +90,18 @@ public:
     const unsigned full_depth = settings.fuzzy_region_depth > 0
                                     ? settings.fuzzy_region_depth
                                     : automatic_fuzzy_region_depth(mesh, settings.fuzzy_region_width);
-    cut_.fuzzy_region_depth = (std::min)(full_depth, settings.maximum_band_depth);
-    band_passes_ = (full_depth + cut_.fuzzy_region_depth - 1) / cut_.fuzzy_region_depth;
+    cut_.fuzzy_region_depth = full_depth;
+    if(full_depth > settings.maximum_band_depth)
+    {
+      // (Measured on 19 of the development models Loop-subdivided twice, automatic depths
+      // 60-120, against cuts in passes of 64-ring bands: 1 - RI 0.126 / 0.123 -> 0.107 / 0.104,
+      // the cuts' time 20.6 -> 9.6 s; with 1.0 instead of 1.4 times the cube root, 0.123 / 0.122
+      // in 12.1 s, and a 1.31M-face limbed sphere's body cut in pieces.)
+      cut_.cluster_radius = (std::max)(1u, unsigned(std::lround(1.4 * std::cbrt(double(full_depth)))));
+      fine_cut_ = cut_;
+      fine_cut_.cluster_radius = 0;
+      fine_cut_.fuzzy_region_depth = 2 * cut_.cluster_radius;
+    }
   }
 
   Face_workspace& workspace() { return workspace_; }
@@ -108,16 +121,11 @@ public:
   {
     Phase_clock clock(time_.boundary_smoothing);
     cut_.inner_terminal_fraction = inner_depth;
+    fine_cut_.inner_terminal_fraction = inner_depth;
     for(Index f : grown) in_part_[f] = 1;
     std::vector<Index> smoothed = smooth_part_boundary(mesh_, graph_, workspace_, cut_workspace_, grown, in_part_, available, cut_);
-    for(unsigned pass = 1; pass < band_passes_ && !smoothed.empty(); ++pass)
-    {
-      std::vector<Index> moved = smooth_part_boundary(mesh_, graph_, workspace_, cut_workspace_, smoothed, in_part_, available, cut_);
-      const bool stayed = moved.size() == smoothed.size();
-      smoothed.swap(moved);
-      if(stayed)
-        break;
-    }
+    if(cut_.cluster_radius > 0 && !smoothed.empty())
+      smoothed = smooth_part_boundary(mesh_, graph_, workspace_, cut_workspace_, smoothed, in_part_, available, fine_cut_);
     for(Index f : smoothed) in_part_[f] = 0;
     return smoothed;
   }
@@ -131,8 +139,7 @@ private:
   std::vector<double> relative_areas_;
   Part_saliency_state part_;
   std::vector<char> in_part_;
-  Graph_cut_settings cut_;
-  unsigned band_passes_ = 1;
+  Graph_cut_settings cut_, fine_cut_;
 };
 
 // Sub-parts (MINIMA_RULE). A part of the main loop is at least PR_min of the surface, and its
