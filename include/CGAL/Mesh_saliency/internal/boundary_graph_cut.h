@@ -40,6 +40,11 @@ struct Graph_cut_settings
   // boundary, and each cluster is one node: a coarse cut, whose boundary runs between
   // clusters (see Part_cutter).
   unsigned cluster_radius = 0;
+  // A cluster does not grow across an edge whose distance d(e) is more than this times the
+  // region's mean: the creases stay between clusters, where the coarse cut can follow them.
+  // (Measured on 38 development models Loop-subdivided twice: 1 - RI 0.115 / 0.104 with 3,
+  // 0.123 / 0.109 with 1, and the cuts as fast.)
+  double cluster_crease_factor = 3.0;
 };
 
 // Scratch space of the boundary cuts, kept for all the cuts of a segmentation (see
@@ -153,8 +158,7 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
   if(settings.cluster_radius > 0)
   {
     // node_of becomes each fuzzy face's cluster: grown breadth-first from the first face not
-    // in one yet, over faces on the same side of the boundary, never across an edge more
-    // concave than the mean, so that the coarse cut can still run along the creases
+    // in one yet, over faces on the same side of the boundary, never across a crease
     number_of_nodes = 0;
     workspace.mark.clear();
     std::vector<std::pair<Index, Index>>& queue = cut.reached;
@@ -175,7 +179,7 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
         {
           const Index g = mesh.face_neighbors[h][side];
           if(g == no_index || workspace.mark.contains(g) || !role_of.contains(g) || role_of.at(g) != Role::FUZZY ||
-             bool(in_part[g]) != inside || distance(edge_geometry(mesh, h, side)) > mean_distance)
+             bool(in_part[g]) != inside || distance(edge_geometry(mesh, h, side)) > settings.cluster_crease_factor * mean_distance)
             continue;
           workspace.mark.insert(g);
           node_of.insert(g, cluster);

@@ -17,10 +17,13 @@
 #include <CGAL/Mesh_saliency/internal/rings.h>
 
 #include <boost/graph/breadth_first_search.hpp>
-#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/graph_traits.hpp>
 #include <boost/graph/properties.hpp>
+#include <boost/iterator/counting_iterator.hpp>
+#include <boost/iterator/filter_iterator.hpp>
 
+#include <iterator>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -29,21 +32,64 @@ namespace CGAL {
 namespace Mesh_saliency {
 namespace internal {
 
-// The face adjacency (dual) graph of the mesh as a Boost.Graph: one vertex per face,
-// one directed edge each way per interior mesh edge.
-using Dual_graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
-                                                      boost::no_property, Index, Index>;
-
-inline Dual_graph make_dual_graph(const Mesh_arrays& mesh)
+// The face adjacency (dual) graph of the mesh as a Boost.Graph (VertexListGraph,
+// IncidenceGraph): one vertex per face, one directed edge each way per interior mesh edge. A
+// view of Mesh_arrays::face_neighbors, not a copy (building a compressed_sparse_row_graph cost
+// 0.14 s and 40 bytes per face at 1.3M faces): edge 3 f + j is the face across side j of face
+// f, and a face's out-edges come in the order of its sides, as the CSR graph gave them.
+class Dual_graph
 {
-  std::vector<std::pair<Index, Index>> arcs;
-  arcs.reserve(3 * mesh.number_of_faces);
-  for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
-    for(Index g : mesh.face_neighbors[f])
-      if(g != no_index && g != f)
-        arcs.emplace_back(Index(f), g);
-  return Dual_graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), Index(mesh.number_of_faces));
+public:
+  using vertex_descriptor = Index;
+  using edge_descriptor = Index;
+  using directed_category = boost::directed_tag;
+  using edge_parallel_category = boost::allow_parallel_edge_tag;
+  struct traversal_category : boost::vertex_list_graph_tag, boost::incidence_graph_tag
+  {};
+  // the sides of a face that have a neighbour (not a border, not the face itself)
+  struct Has_neighbour
+  {
+    const Mesh_arrays* mesh = nullptr;
+    bool operator()(Index e) const
+    {
+      const Index g = mesh->face_neighbors[e / 3][e % 3];
+      return g != no_index && g != e / 3;
+    }
+  };
+  using out_edge_iterator = boost::filter_iterator<Has_neighbour, boost::counting_iterator<Index>>;
+  using vertex_iterator = boost::counting_iterator<Index>;
+  using vertices_size_type = std::size_t;
+  using edges_size_type = std::size_t;
+  using degree_size_type = std::size_t;
+  static vertex_descriptor null_vertex() { return no_index; }
+
+  explicit Dual_graph(const Mesh_arrays& mesh) : mesh_(&mesh) {}
+  const Mesh_arrays& mesh() const { return *mesh_; }
+
+private:
+  const Mesh_arrays* mesh_;
+};
+
+inline Dual_graph make_dual_graph(const Mesh_arrays& mesh) { return Dual_graph(mesh); }
+
+inline std::pair<Dual_graph::vertex_iterator, Dual_graph::vertex_iterator> vertices(const Dual_graph& g)
+{
+  return {Dual_graph::vertex_iterator(0), Dual_graph::vertex_iterator(Index(g.mesh().number_of_faces))};
 }
+inline std::size_t num_vertices(const Dual_graph& g) { return g.mesh().number_of_faces; }
+inline std::pair<Dual_graph::out_edge_iterator, Dual_graph::out_edge_iterator> out_edges(Index f, const Dual_graph& g)
+{
+  const Dual_graph::Has_neighbour has_neighbour{&g.mesh()};
+  const boost::counting_iterator<Index> first(3 * f), last(3 * f + 3);
+  return {Dual_graph::out_edge_iterator(has_neighbour, first, last), Dual_graph::out_edge_iterator(has_neighbour, last, last)};
+}
+inline std::size_t out_degree(Index f, const Dual_graph& g)
+{
+  const auto [first, last] = out_edges(f, g);
+  return std::size_t(std::distance(first, last));
+}
+inline Index source(Index e, const Dual_graph&) { return e / 3; }
+inline Index target(Index e, const Dual_graph& g) { return g.mesh().face_neighbors[e / 3][e % 3]; }
 
 // A colour map for repeated breadth-first visits of small parts of a large graph: it
 // remembers which entries it changed and resets only those, so that a visit costs what it
