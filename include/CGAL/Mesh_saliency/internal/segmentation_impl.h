@@ -73,15 +73,17 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
     features = salient_features(mesh, saliency, settings.saliency_threshold, 3, settings.parallel);
   }
 
-  // Area-weighted centroid of the remainder, kept up to date as parts are taken out of it.
+  // Area-weighted centroid of the remainder, kept up to date as parts are taken out of it
+  // (each face's centroid computed again when it leaves: no array of n centroids to fill).
+  const auto face_centroid = [&mesh](std::size_t f) {
+    const auto& fv = mesh.face_vertices[f];
+    return (1.0 / 3.0) * (mesh.points[fv[0]] + mesh.points[fv[1]] + mesh.points[fv[2]]);
+  };
   Vec3 moment{0, 0, 0};
   double remaining_area = 0;
-  std::vector<Vec3> face_centroid(n);
   for(std::size_t f = 0; f < n; ++f)
   {
-    const auto& fv = mesh.face_vertices[f];
-    face_centroid[f] = (1.0 / 3.0) * (mesh.points[fv[0]] + mesh.points[fv[1]] + mesh.points[fv[2]]);
-    moment = moment + mesh.face_areas[f] * face_centroid[f];
+    moment = moment + mesh.face_areas[f] * face_centroid(f);
     remaining_area += mesh.face_areas[f];
   }
   std::size_t remaining_faces = n;
@@ -132,7 +134,7 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
     }
     for(Index f : smoothed)
     {
-      moment = moment + (-mesh.face_areas[f]) * face_centroid[f];
+      moment = moment + (-mesh.face_areas[f]) * face_centroid(f);
       remaining_area -= mesh.face_areas[f];
     }
     remaining_faces -= smoothed.size();
