@@ -75,9 +75,9 @@ inline void flag_vertices(const Mesh_arrays& mesh, const std::vector<Index>& fac
 // fine: the max flow costs more than the region's size (its augmenting paths lengthen with
 // the depth), and on a fine mesh most of that region is far from where the cut ends up. First
 // a cut of the whole region with clusters of faces as its nodes (radius r = 1.4 times the
-// cube root of the depth, 7 rings at 149), then a cut of the faces within 2 r rings of that
+// cube root of the depth, 7 rings at 149), then a cut of the faces within 3 r rings of that
 // coarse boundary, which brings it onto the mesh's own edges: the max flow then works on a
-// graph r^2 times smaller than the region plus a band of depth 4 r along the boundary.
+// graph about r^2 times smaller than the region plus a band of depth 6 r along the boundary.
 class Part_cutter
 {
 public:
@@ -93,14 +93,14 @@ public:
     cut_.fuzzy_region_depth = full_depth;
     if(full_depth > settings.maximum_band_depth)
     {
-      // (Measured on 19 of the development models Loop-subdivided twice, automatic depths
-      // 60-120, against cuts in passes of 64-ring bands: 1 - RI 0.126 / 0.123 -> 0.107 / 0.104,
-      // the cuts' time 20.6 -> 9.6 s; with 1.0 instead of 1.4 times the cube root, 0.123 / 0.122
-      // in 12.1 s, and a 1.31M-face limbed sphere's body cut in pieces.)
+      // (Measured on 38 development models Loop-subdivided twice, automatic depths 60-120,
+      // against cuts in passes of 64-ring bands, 1 - RI automatic / by model: clean 0.123 /
+      // 0.120 -> 0.118 / 0.102, with noise of 0.2 edge lengths 0.172 / 0.149 -> 0.161 / 0.139,
+      // the cuts 2-3 times faster; a fine band of 2 r: 0.115 / 0.104 and 0.175 / 0.160.)
       cut_.cluster_radius = (std::max)(1u, unsigned(std::lround(1.4 * std::cbrt(double(full_depth)))));
       fine_cut_ = cut_;
       fine_cut_.cluster_radius = 0;
-      fine_cut_.fuzzy_region_depth = 2 * cut_.cluster_radius;
+      fine_cut_.fuzzy_region_depth = 3 * cut_.cluster_radius;
     }
   }
 
