@@ -42,8 +42,8 @@ struct Graph_cut_settings
   unsigned cluster_radius = 0;
   // A cluster does not grow across an edge whose distance d(e) is more than this times the
   // region's mean: the creases stay between clusters, where the coarse cut can follow them.
-  // (Measured on 38 development models Loop-subdivided twice: 1 - RI 0.115 / 0.104 with 3,
-  // 0.123 / 0.109 with 1, and the cuts as fast.)
+  // (Measured on 38 development models Loop-subdivided twice, with a fine band of 2 r: 1 - RI
+  // 0.115 / 0.104 with 3, 0.123 / 0.109 with 1, and the cuts as fast.)
   double cluster_crease_factor = 3.0;
 };
 
