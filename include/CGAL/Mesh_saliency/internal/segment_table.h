@@ -227,34 +227,35 @@ public:
   {
     struct Boundary { double length = 0, concavity = 0, magnitude = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
-    auto for_each_edge = [&](auto&& visit) {
-      for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
-        for(int side = 0; side < 3; ++side)
-        {
-          const Index g = mesh_.face_neighbors[f][side];
-          if(g == no_index || g < f)
-            continue;
-          const Edge_geometry e = edge_geometry(mesh_, Index(f), side);
-          visit(Index(f), g, e.length, e.concave ? 0.5 * e.one_minus_cos : 0.0);
-        }
-    };
+    // one pass over the edges: the mesh's mean concavity, and each boundary edge's for the
+    // crease test that needs that mean
+    struct Boundary_edge { Boundary* boundary; double length, concavity; };
+    std::vector<Boundary_edge> boundary_edges;
     Boundary all_edges;
-    for_each_edge([&](Index, Index, double length, double concavity) {
-      all_edges.length += length;
-      all_edges.concavity += length * concavity;
-    });
+    for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
+      for(int side = 0; side < 3; ++side)
+      {
+        const Index g = mesh_.face_neighbors[f][side];
+        if(g == no_index || g < f)
+          continue;
+        const Edge_geometry e = edge_geometry(mesh_, Index(f), side);
+        const double concavity = e.concave ? 0.5 * e.one_minus_cos : 0.0;
+        all_edges.length += e.length;
+        all_edges.concavity += e.length * concavity;
+        const Index s = segment_of_[f], t = segment_of_[g];
+        if(s == t || s == no_index || t == no_index)
+          continue;
+        Boundary& b = boundaries[std::minmax(s, t)];
+        b.length += e.length;
+        b.magnitude += e.length * concavity;
+        boundary_edges.push_back({&b, e.length, concavity});
+      }
     const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
     // a boundary's score: the fraction of its length on crease edges, whose concavity is at
     // least `crease_factor` times the mesh's mean
-    for_each_edge([&](Index f, Index g, double length, double concavity) {
-      if(segment_of_[f] == segment_of_[g] || segment_of_[f] == no_index || segment_of_[g] == no_index)
-        return;
-      Boundary& b = boundaries[std::minmax(segment_of_[f], segment_of_[g])];
-      b.length += length;
-      b.magnitude += length * concavity;
-      if(concavity > crease_factor * mean_concavity)
-        b.concavity += length;
-    });
+    for(const Boundary_edge& e : boundary_edges)
+      if(e.concavity > crease_factor * mean_concavity)
+        e.boundary->concavity += e.length;
     const double total_area = std::accumulate(area_.begin(), area_.end(), 0.0);
     std::size_t automatic = 0;
     while(!boundaries.empty())
