@@ -200,14 +200,13 @@ void visit_faces(const Dual_graph& graph, Face_workspace& workspace, const std::
 }
 
 // Connected components (through interior edges) of the faces with `member(f)`, as lists of
-// faces, in the order of their smallest face index.
+// faces, in the order of their smallest face index; `workspace` is the search's scratch space.
 template <class Member>
 std::vector<std::vector<Index>> face_components(const Dual_graph& graph, const Mesh_arrays& mesh,
-                                                const Member& member)
+                                                const Member& member, Face_workspace& workspace)
 {
   std::vector<std::vector<Index>> components;
   std::vector<char> done(mesh.number_of_faces, 0);
-  Face_workspace workspace(mesh.number_of_faces);
   for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
   {
     if(done[f] || !member(Index(f)))
@@ -221,6 +220,15 @@ std::vector<std::vector<Index>> face_components(const Dual_graph& graph, const M
     });
   }
   return components;
+}
+
+// The same with scratch space of its own.
+template <class Member>
+std::vector<std::vector<Index>> face_components(const Dual_graph& graph, const Mesh_arrays& mesh,
+                                                const Member& member)
+{
+  Face_workspace workspace(mesh.number_of_faces);
+  return face_components(graph, mesh, member, workspace);
 }
 
 } // namespace internal

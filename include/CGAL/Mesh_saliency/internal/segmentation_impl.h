@@ -147,7 +147,7 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
   const std::size_t any_count = (std::numeric_limits<std::size_t>::max)();
   {
     Phase_clock clock(time.finishing);
-    for(auto& component : face_components(graph, mesh, available))
+    for(auto& component : face_components(graph, mesh, available, cutter.workspace()))
       segments.add(std::move(component));
     segments.merge_small(sliver_area, any_count);
   }
