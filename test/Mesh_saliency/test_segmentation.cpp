@@ -54,9 +54,10 @@ void check_valid_segmentation(const Mesh& mesh, const std::vector<std::size_t>& 
   std::set<std::size_t> used(ids.begin(), ids.end());
   BOOST_REQUIRE_EQUAL(used.size(), count);
   for(std::size_t id : ids) BOOST_REQUIRE_LT(id, count);
+  msi::Face_workspace workspace(arrays.number_of_faces);
   for(std::size_t s = 0; s < count; ++s)
   {
-    const auto pieces = msi::face_components(graph, arrays, [&](msi::Index f) { return ids[f] == s; });
+    const auto pieces = msi::face_components(graph, arrays, [&](msi::Index f) { return ids[f] == s; }, workspace);
     BOOST_REQUIRE_EQUAL(pieces.size(), 1u);
   }
 }

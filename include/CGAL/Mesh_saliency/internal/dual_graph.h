@@ -206,29 +206,21 @@ std::vector<std::vector<Index>> face_components(const Dual_graph& graph, const M
                                                 const Member& member, Face_workspace& workspace)
 {
   std::vector<std::vector<Index>> components;
-  std::vector<char> done(mesh.number_of_faces, 0);
+  Stamped_set& done = workspace.mark;
+  done.clear();
   for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
   {
-    if(done[f] || !member(Index(f)))
+    if(done.contains(f) || !member(Index(f)))
       continue;
     components.emplace_back();
     auto& component = components.back();
     visit_faces(graph, workspace, std::vector<Index>{Index(f)}, [](Index) { return true; }, member,
                 [&](Index g, Index) {
-      done[g] = 1;
+      done.insert(g);
       component.push_back(g);
     });
   }
   return components;
-}
-
-// The same with scratch space of its own.
-template <class Member>
-std::vector<std::vector<Index>> face_components(const Dual_graph& graph, const Mesh_arrays& mesh,
-                                                const Member& member)
-{
-  Face_workspace workspace(mesh.number_of_faces);
-  return face_components(graph, mesh, member, workspace);
 }
 
 } // namespace internal
