@@ -58,6 +58,22 @@ void check_rings_against_bfs(const Mesh& mesh, unsigned k, std::size_t stride)
     BOOST_REQUIRE(got_faces == expected_faces);
     for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
       BOOST_REQUIRE_EQUAL(ring.contains_face(f), expected_faces.count(f) == 1);
+    // outer_faces(): the tail of faces() that holds every face with an edge-neighbour
+    // outside the ring (the boundary strength reads only those)
+    const auto outer = ring.outer_faces();
+    BOOST_REQUIRE(outer.end() == ring.faces().end());
+    BOOST_REQUIRE(outer.begin() >= ring.faces().begin() && outer.begin() <= outer.end());
+    for(auto it = ring.faces().begin(); it != outer.begin(); ++it)
+      for(msi::Index g : arrays.face_neighbors[*it])
+        BOOST_REQUIRE(g == msi::no_index || ring.contains_face(g));
+    if(K == k) // a ring that does not cover its component has a face with a neighbour outside
+    {
+      bool some_outside = false;
+      for(msi::Index f : outer)
+        for(msi::Index g : arrays.face_neighbors[f])
+          some_outside = some_outside || (g != msi::no_index && !ring.contains_face(g));
+      BOOST_REQUIRE(some_outside || expected_faces.size() == arrays.number_of_faces);
+    }
   }
 }
 
@@ -101,6 +117,10 @@ BOOST_AUTO_TEST_CASE(stamped_set_is_cleared_in_constant_time)
   set.clear();
   BOOST_TEST(!set.contains(3));
   BOOST_TEST(set.insert(3));
+  BOOST_TEST(!set.insert_unconditionally(3));
+  BOOST_TEST(set.insert_unconditionally(4));
+  BOOST_TEST(set.contains(4));
+  BOOST_TEST(!set.contains(2));
 }
 
 BOOST_AUTO_TEST_CASE(stamped_map_keeps_values_until_cleared)

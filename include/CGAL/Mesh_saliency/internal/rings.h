@@ -14,6 +14,7 @@
 #include <CGAL/license/Mesh_saliency.h>
 
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+#include <CGAL/Iterator_range.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -39,6 +40,13 @@ public:
     }
   }
   bool contains(std::size_t i) const { return stamps_[i] == epoch_; }
+  // The same as insert(), with the store made whether or not i was in the set: no branch.
+  bool insert_unconditionally(std::size_t i)
+  {
+    const bool inserted = stamps_[i] != epoch_;
+    stamps_[i] = epoch_;
+    return inserted;
+  }
   // Returns true if i was not in the set.
   bool insert(std::size_t i)
   {
@@ -95,40 +103,52 @@ public:
   {
     visited_vertices_.clear();
     ring_faces_.clear();
-    vertices_.clear();
     crown_begin_.clear();
-    faces_.clear();
     touches_border_ = false;
 
-    vertices_.push_back(Index(v));
+    // Each neighbour is written at the end of the list and counted only if it is new, without a
+    // branch on whether it is: which neighbours are new follows no pattern the processor could
+    // predict, and its mispredictions were a fifth of the vertex saliency's time (perf, the
+    // development models).
+    std::size_t vertex_count = 1, face_count = 0;
+    reserve(vertices_, 1);
+    vertices_[0] = Index(v);
     visited_vertices_.insert(v);
     crown_begin_.push_back(0);
+    outer_faces_begin_ = 0;
     for(unsigned depth = 0; depth < k; ++depth)
     {
-      const std::size_t level_begin = crown_begin_.back(), level_end = vertices_.size();
+      outer_faces_begin_ = face_count;
+      const std::size_t level_begin = crown_begin_.back(), level_end = vertex_count;
       for(std::size_t i = level_begin; i < level_end; ++i)
       {
         const Index u = vertices_[i];
+        const std::size_t neighbors_begin = mesh_->vertex_neighbors.begin(u), neighbors_end = mesh_->vertex_neighbors.end(u);
+        const std::size_t faces_begin = mesh_->vertex_faces.begin(u), faces_end = mesh_->vertex_faces.end(u);
         // a manifold vertex has as many faces as neighbours unless it lies on a border
-        if(mesh_->vertex_neighbors.size(u) != mesh_->vertex_faces.size(u))
+        if(neighbors_end - neighbors_begin != faces_end - faces_begin)
           touches_border_ = true;
-        for(std::size_t j = mesh_->vertex_neighbors.begin(u); j < mesh_->vertex_neighbors.end(u); ++j)
+        Index* vertices = reserve(vertices_, vertex_count + (neighbors_end - neighbors_begin));
+        for(std::size_t j = neighbors_begin; j < neighbors_end; ++j)
         {
           const Index w = mesh_->vertex_neighbors.items[j];
-          if(visited_vertices_.insert(w))
-            vertices_.push_back(w);
+          vertices[vertex_count] = w;
+          vertex_count += visited_vertices_.insert_unconditionally(w);
         }
-        for(std::size_t j = mesh_->vertex_faces.begin(u); j < mesh_->vertex_faces.end(u); ++j)
+        Index* faces = reserve(faces_, face_count + (faces_end - faces_begin));
+        for(std::size_t j = faces_begin; j < faces_end; ++j)
         {
           const Index f = mesh_->vertex_faces.items[j];
-          if(ring_faces_.insert(f))
-            faces_.push_back(f);
+          faces[face_count] = f;
+          face_count += ring_faces_.insert_unconditionally(f);
         }
       }
-      if(vertices_.size() == level_end) // nothing new: the component is exhausted
+      if(vertex_count == level_end) // nothing new: the component is exhausted
         break;
       crown_begin_.push_back(level_end);
     }
+    vertices_.resize(vertex_count);
+    faces_.resize(face_count);
   }
 
   // Number of crowns C_0 .. C_K collected; K = number_of_crowns() - 1 <= k.
@@ -138,19 +158,35 @@ public:
   {
     return vertices_.data() + (i + 1 < crown_begin_.size() ? crown_begin_[i + 1] : vertices_.size());
   }
-  const std::vector<Index>& faces() const { return faces_; }
+  const Array<Index>& faces() const { return faces_; }
+  // The faces collected from the last crown searched, in the order of faces(): the only faces of
+  // the ring that can share an edge with a face outside it, since each edge of a face collected
+  // earlier has both ends at distance < k, so that every face on it is in the ring too.
+  CGAL::Iterator_range<Array<Index>::const_iterator> outer_faces() const
+  {
+    return CGAL::make_range(faces_.begin() + std::ptrdiff_t(outer_faces_begin_), faces_.end());
+  }
   bool contains_face(std::size_t f) const { return ring_faces_.contains(f); }
   // Whether a vertex at distance < k lies on a border of the mesh (the ring is cut open).
   bool touches_border() const { return touches_border_; }
   const Mesh_arrays& mesh() const { return *mesh_; }
 
 private:
+  // Room for `size` items in `list` (whose items past its size are not initialised); its data.
+  static Index* reserve(Array<Index>& list, std::size_t size)
+  {
+    if(list.size() < size)
+      list.resize((std::max)(size, 2 * list.size()));
+    return list.data();
+  }
+
   const Mesh_arrays* mesh_; // a pointer, so that a K_ring can be move-assigned
   Stamped_set visited_vertices_;
   Stamped_set ring_faces_;
-  std::vector<Index> vertices_;          // in BFS order, crown after crown
+  Array<Index> vertices_;                // in BFS order, crown after crown
   std::vector<std::size_t> crown_begin_; // start of each crown in vertices_
-  std::vector<Index> faces_;
+  Array<Index> faces_;
+  std::size_t outer_faces_begin_ = 0;
   bool touches_border_ = false;
 };
 

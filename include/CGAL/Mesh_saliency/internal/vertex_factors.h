@@ -51,7 +51,7 @@ inline void compute_vertex_factors(const Mesh_arrays& mesh, const Saliency_setti
     out.has_ring[v] = 1;
     out.protrusion[v] = protrusion_degree(ring, settings.convex_protrusion_only);
     out.boundary_strength[v] =
-        boundary_strength(mesh, ring.faces(), [&ring](std::size_t f) { return ring.contains_face(f); });
+        boundary_strength(mesh, ring.outer_faces(), [&ring](std::size_t f) { return ring.contains_face(f); });
     double area = 0;
     for(std::size_t f : ring.faces())
       area += mesh.face_areas[f];
