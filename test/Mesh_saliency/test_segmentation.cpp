@@ -352,6 +352,48 @@ BOOST_AUTO_TEST_CASE(shortness_of_a_boundary)
   BOOST_TEST(msi::Segment_table::shortness(1e9, 0.0, infinity) == 0.0);
 }
 
+// On a noisy mesh a boundary's crease fraction is scaled by its depth (set_crease_magnitude()); a
+// boundary short for its smaller side is spared part of that. A limb behind a crease, with the
+// protrusion ratio set so that its boundary's shortness is 0.9 and a magnitude no crease reaches:
+// without the relief it merges; with p = 3 it keeps 0.9^3 of its crease fraction and stays.
+BOOST_AUTO_TEST_CASE(crease_magnitude_spares_short_boundaries)
+{
+  const Shape limbed = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.4, 1.0}});
+  const msi::Mesh_arrays arrays =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(limbed), CGAL::parameters::default_values(), "test");
+  double limb_area = 0, boundary_length = 0;
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+  {
+    if(limbed.part_of_triangle[f] == 0)
+      continue;
+    limb_area += arrays.face_areas[f];
+    for(int side = 0; side < 3; ++side)
+      if(limbed.part_of_triangle[arrays.face_neighbors[f][side]] == 0)
+        boundary_length += msi::edge_geometry(arrays, msi::Index(f), side).length;
+  }
+  const double protrusion = 4.0 * CGAL_PI * limb_area / (boundary_length * boundary_length);
+  const double ratio = protrusion / 0.9;
+  BOOST_TEST(msi::Segment_table::shortness(limb_area, boundary_length, ratio) == 0.9,
+             boost::test_tools::tolerance(1e-12));
+  const msi::Segmentation_settings defaults;
+  auto automatic_count = [&](double shortness_relief) {
+    std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+    msi::Segment_table table(arrays, segment_of);
+    std::vector<std::vector<msi::Index>> parts(2);
+    for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+      parts[limbed.part_of_triangle[f] == 0 ? 0 : 1].push_back(msi::Index(f));
+    for(auto& part : parts) table.add(part);
+    table.set_crease_magnitude(1e9, shortness_relief);
+    return table.merge_weak_boundaries(defaults.crease_fraction, 16, defaults.concavity_threshold, ratio);
+  };
+  BOOST_TEST(automatic_count(0.0) == 1u);
+  BOOST_TEST(automatic_count(3.0) == 2u);
+  BOOST_TEST(automatic_count(30.0) == 1u); // 0.9^30: hardly spared
+  msi::Segmentation_settings invalid;
+  invalid.noise.shortness_relief = -1;
+  BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
 {
   // a capsule of radius 0.1 cut across its smooth cylinder: no concave edge on the cut, but an

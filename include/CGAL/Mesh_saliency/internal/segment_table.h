@@ -270,13 +270,18 @@ public:
         for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
         {
           double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
-          if(crease_magnitude_ > 0 && mean_concavity > 0 && it->second.length > 0)
-            score *= (std::min)(1.0, it->second.magnitude / (it->second.length * crease_magnitude_ * mean_concavity));
           const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
           const double length = it->second.length;
+          const double short_part = shortness(smaller_area, length, protrusion_ratio);
+          if(crease_magnitude_ > 0 && mean_concavity > 0 && length > 0)
+          {
+            double depth = (std::min)(1.0, it->second.magnitude / (length * crease_magnitude_ * mean_concavity));
+            if(shortness_relief_ > 0)
+              depth += (1.0 - depth) * std::pow(short_part, shortness_relief_);
+            score *= depth;
+          }
           if(round == 0 && score >= threshold)
             continue;
-          const double short_part = shortness(smaller_area, length, protrusion_ratio);
           if(round == 0 && short_part >= 1)
             continue;
           const double smaller = total_area > 0 ? smaller_area / total_area : 0.0; // all faces degenerate: 0
@@ -312,10 +317,21 @@ public:
   // crease factor to pass for a crease, but their concavity stays a few times the mean, where
   // a part's crease is tens of times (measured on a noisy cup's boundaries: 2 to 8 against 29 at
   // the handle). Clean meshes keep 0: their limbs' creases are mild and the test would merge them.
-  void set_crease_magnitude(double magnitude) { crease_magnitude_ = magnitude; }
+  // With `shortness_relief` p > 0, a boundary short for its smaller side is spared part of the
+  // scaling: the factor d becomes d + (1 - d) s^p, s its shortness in [0, 1] (see shortness()).
+  // Noisy limbs meet the body at mild creases (wings, legs: mean concavity 2 to 6 times the mesh's
+  // mean, s 0.5 to 0.9) as deep as the noise's long grooves around a cup's body (9 to 13, s about
+  // 0.1): depth alone cannot tell them apart, shortness can. (Measured on the 190 development
+  // models with noise of 0.2 edge lengths, 1 - RI 0.1299 / 0.1218 without, 0.1274 / 0.1214 out of
+  // fold with p in {2, 3, 4, 6, 1}; benchmark/README.md, issue 26.)
+  void set_crease_magnitude(double magnitude, double shortness_relief = 0)
+  {
+    crease_magnitude_ = magnitude;
+    shortness_relief_ = shortness_relief;
+  }
 
 private:
-  double crease_magnitude_ = 0;
+  double crease_magnitude_ = 0, shortness_relief_ = 0;
   const Mesh_arrays& mesh_;
   std::vector<Index>& segment_of_;
   std::vector<std::vector<Index>> faces_;

@@ -139,6 +139,9 @@ struct Noise_settings
   // On a noisy mesh, a boundary counts its crease edges in full only when its mean concavity is
   // this many times the mesh's mean, in proportion below (Segment_table::set_crease_magnitude()).
   double crease_magnitude = 10;
+  // ... except that a boundary short for its smaller side is spared (1 - d) s^p of it, d the
+  // magnitude's factor and s the shortness (Segment_table::set_crease_magnitude()); 0: not at all.
+  double shortness_relief = 3;
 
   void check(const char* function_name) const
   {
@@ -155,6 +158,8 @@ struct Noise_settings
       fail("the noise smoothing iterations must be at most 1000");
     if(!(crease_magnitude >= 0) || !std::isfinite(crease_magnitude))
       fail("the noise crease magnitude must be finite and non-negative");
+    if(!(shortness_relief >= 0) || !std::isfinite(shortness_relief))
+      fail("the noise shortness relief must be finite and non-negative");
   }
 };
 
