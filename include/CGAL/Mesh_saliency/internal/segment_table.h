@@ -258,9 +258,20 @@ public:
         e.boundary->concavity += e.length;
     const double total_area = std::accumulate(area_.begin(), area_.end(), 0.0);
     std::size_t automatic = 0;
+    std::vector<double> perimeter; // of each segment: its boundaries with all its neighbours
+    const bool spare_short = crease_magnitude_ > 0 && shortness_relief_ > 0;
     while(!boundaries.empty())
     {
       const std::size_t alive = number_alive();
+      if(spare_short)
+      {
+        perimeter.assign(area_.size(), 0.0);
+        for(const auto& [key, b] : boundaries)
+        {
+          perimeter[key.first] += b.length;
+          perimeter[key.second] += b.length;
+        }
+      }
       auto weakest = boundaries.end();
       for(int round = 0; round < (weak_only ? 1 : 2) && weakest == boundaries.end(); ++round)
       {
@@ -276,8 +287,13 @@ public:
           if(crease_magnitude_ > 0 && mean_concavity > 0 && length > 0)
           {
             double depth = (std::min)(1.0, it->second.magnitude / (length * crease_magnitude_ * mean_concavity));
-            if(shortness_relief_ > 0)
-              depth += (1.0 - depth) * std::pow(short_part, shortness_relief_);
+            if(spare_short)
+            {
+              const Index smaller_side =
+                  area_[it->first.first] <= area_[it->first.second] ? it->first.first : it->first.second;
+              const double whole_shortness = shortness(smaller_area, perimeter[smaller_side], protrusion_ratio);
+              depth += (1.0 - depth) * std::pow(whole_shortness, shortness_relief_);
+            }
             score *= depth;
           }
           if(round == 0 && score >= threshold)
@@ -317,13 +333,14 @@ public:
   // crease factor to pass for a crease, but their concavity stays a few times the mean, where
   // a part's crease is tens of times (measured on a noisy cup's boundaries: 2 to 8 against 29 at
   // the handle). Clean meshes keep 0: their limbs' creases are mild and the test would merge them.
-  // With `shortness_relief` p > 0, a boundary short for its smaller side is spared part of the
-  // scaling: the factor d becomes d + (1 - d) s^p, s its shortness in [0, 1] (see shortness()).
-  // Noisy limbs meet the body at mild creases (wings, legs: mean concavity 2 to 6 times the mesh's
-  // mean, s 0.5 to 0.9) as deep as the noise's long grooves around a cup's body (9 to 13, s about
-  // 0.1): depth alone cannot tell them apart, shortness can. (Measured on the 190 development
-  // models with noise of 0.2 edge lengths, 1 - RI 0.1299 / 0.1218 without, 0.1274 / 0.1214 out of
-  // fold with p in {2, 3, 4, 6, 1}; benchmark/README.md, issue 26.)
+  // With `shortness_relief` p > 0, a part that protrudes is spared part of the scaling: the
+  // factor d becomes d + (1 - d) s^p, with s the shortness() of the smaller side for its whole
+  // perimeter (its boundaries with all its neighbours), in [0, 1]. Noisy limbs meet the body at
+  // mild creases (wings, legs: mean concavity 2 to 6 times the mesh's mean) no deeper than the
+  // noise's long grooves around a cup's body (9 to 13): depth alone cannot tell them apart, a
+  // protrusion can. The whole perimeter, not the pair's boundary: a chunk of a smooth body (the
+  // coarse-to-fine cut's defect) has a short boundary with each neighbour but a long perimeter.
+  // (Measured on the 190 development models, benchmark/README.md, issue 26.)
   void set_crease_magnitude(double magnitude, double shortness_relief = 0)
   {
     crease_magnitude_ = magnitude;

@@ -139,8 +139,8 @@ struct Noise_settings
   // On a noisy mesh, a boundary counts its crease edges in full only when its mean concavity is
   // this many times the mesh's mean, in proportion below (Segment_table::set_crease_magnitude()).
   double crease_magnitude = 10;
-  // ... except that a boundary short for its smaller side is spared (1 - d) s^p of it, d the
-  // magnitude's factor and s the shortness (Segment_table::set_crease_magnitude()); 0: not at all.
+  // ... except that the factor d becomes d + (1 - d) s^p, with s the shortness of the boundary's
+  // smaller side for its whole perimeter and p this (Segment_table::set_crease_magnitude()); 0: d.
   double shortness_relief = 3;
 
   void check(const char* function_name) const
