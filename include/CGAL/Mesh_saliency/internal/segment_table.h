@@ -281,19 +281,17 @@ public:
         for(auto it = boundaries.begin(); it != boundaries.end(); ++it)
         {
           double score = it->second.length > 0 ? it->second.concavity / it->second.length : 0.0;
-          const double smaller_area = (std::min)(area_[it->first.first], area_[it->first.second]);
+          const Index smaller_side =
+              area_[it->first.first] <= area_[it->first.second] ? it->first.first : it->first.second;
+          const double smaller_area = area_[smaller_side];
           const double length = it->second.length;
           const double short_part = shortness(smaller_area, length, protrusion_ratio);
           if(crease_magnitude_ > 0 && mean_concavity > 0 && length > 0)
           {
             double depth = (std::min)(1.0, it->second.magnitude / (length * crease_magnitude_ * mean_concavity));
             if(spare_short)
-            {
-              const Index smaller_side =
-                  area_[it->first.first] <= area_[it->first.second] ? it->first.first : it->first.second;
-              const double whole_shortness = shortness(smaller_area, perimeter[smaller_side], protrusion_ratio);
-              depth += (1.0 - depth) * std::pow(whole_shortness, shortness_relief_);
-            }
+              depth += (1.0 - depth) * std::pow(shortness(smaller_area, perimeter[smaller_side], protrusion_ratio),
+                                                shortness_relief_);
             score *= depth;
           }
           if(round == 0 && score >= threshold)
