@@ -157,6 +157,27 @@ BOOST_AUTO_TEST_CASE(normal_noise_is_smoothed_away_and_the_parts_stay)
   BOOST_TEST(pairs >= 6u);
   BOOST_TEST(pairs <= unsigned(noise.smoothing_factor * noise.maximum_iterations) + 3u);
   BOOST_TEST(smoothed.number_of_faces == noisy_arrays.number_of_faces);
+  // the copy has the input's connectivity, and normals and areas of its own moved points
+  BOOST_TEST(smoothed.number_of_vertices == noisy_arrays.number_of_vertices);
+  BOOST_TEST((smoothed.face_vertices == noisy_arrays.face_vertices));
+  BOOST_TEST((smoothed.face_neighbors == noisy_arrays.face_neighbors));
+  BOOST_TEST((smoothed.vertex_neighbors.items == noisy_arrays.vertex_neighbors.items));
+  BOOST_TEST((smoothed.vertex_faces.offsets == noisy_arrays.vertex_faces.offsets));
+  BOOST_TEST(!(smoothed.points == noisy_arrays.points));
+  using msi::operator-;
+  double area_sum = 0;
+  for(std::size_t f = 0; f < smoothed.number_of_faces; ++f)
+  {
+    const auto& fv = smoothed.face_vertices[f];
+    const auto& p = smoothed.points;
+    const msi::Vec3 nd = msi::cross(p[fv[1]] - p[fv[0]], p[fv[2]] - p[fv[0]]);
+    BOOST_TEST(smoothed.face_areas[f] == 0.5 * std::sqrt(msi::dot(nd, nd)), boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(msi::dot(smoothed.face_normals[f], nd) > 0);
+    area_sum += smoothed.face_areas[f];
+  }
+  BOOST_TEST(smoothed.total_area == area_sum, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(smoothed.vertex_normals.size() == smoothed.number_of_vertices);
+  BOOST_TEST(smoothed.orientation == noisy_arrays.orientation);
   msi::Mesh_arrays smoothed_in_parallel; // the parallel passes move the vertices to the same points
   BOOST_TEST(msi::smooth_noisy_mesh(noisy_arrays, noise, smoothed_in_parallel, true) == pairs);
   BOOST_TEST((smoothed_in_parallel.points == smoothed.points));

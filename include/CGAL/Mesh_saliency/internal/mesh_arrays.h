@@ -125,33 +125,45 @@ struct Mesh_arrays
 
 // Face f's unit normal and area from `nd`, the cross product of two of its edges (twice its
 // vector area): a zero normal for a degenerate face.
-inline void set_face_normal_and_area(Mesh_arrays& m, std::size_t f, const Vec3& nd)
+inline void set_face_normal_and_area(Array<Vec3>& face_normals, Array<double>& face_areas, std::size_t f,
+                                     const Vec3& nd)
 {
   const double length = std::sqrt(dot(nd, nd));
-  m.face_areas[f] = 0.5 * length;
-  m.face_normals[f] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
+  face_areas[f] = 0.5 * length;
+  face_normals[f] = length > 0 ? (1.0 / length) * nd : Vec3{0, 0, 0};
+}
+inline void set_face_normal_and_area(Mesh_arrays& m, std::size_t f, const Vec3& nd)
+{
+  set_face_normal_and_area(m.face_normals, m.face_areas, f, nd);
 }
 
 // Area-weighted vertex normals, from the face normals: degenerate faces add nothing.
 // Each vertex sums its own row of incident faces, in the row's order, so the sums are the same
 // in parallel. (A scatter over the faces would be sequential; at a non-manifold vertex, the
 // row holds what the halfedge circulation reaches, as for the rings.)
-inline void set_vertex_normals(Mesh_arrays& m, bool parallel)
+// Those of `connectivity`'s faces with the given normals and areas (of points that moved).
+inline void set_vertex_normals(const Mesh_arrays& connectivity, const Array<Vec3>& face_normals,
+                               const Array<double>& face_areas, Array<Vec3>& vertex_normals, bool parallel)
 {
-  m.vertex_normals.resize(m.number_of_vertices);
-  for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+  const Compressed_rows& vertex_faces = connectivity.vertex_faces;
+  vertex_normals.resize(connectivity.number_of_vertices);
+  for_each_block(connectivity.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
     {
       Vec3 n{0, 0, 0};
-      for(std::size_t j = m.vertex_faces.begin(v); j < m.vertex_faces.end(v); ++j)
+      for(std::size_t j = vertex_faces.begin(v); j < vertex_faces.end(v); ++j)
       {
-        const Index f = m.vertex_faces.items[j];
-        n = n + m.face_areas[f] * m.face_normals[f];
+        const Index f = vertex_faces.items[j];
+        n = n + face_areas[f] * face_normals[f];
       }
       const double len = std::sqrt(dot(n, n));
-      m.vertex_normals[v] = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
+      vertex_normals[v] = (len > 0) ? (1.0 / len) * n : Vec3{0, 0, 0};
     }
   });
+}
+inline void set_vertex_normals(Mesh_arrays& m, bool parallel)
+{
+  set_vertex_normals(m, m.face_normals, m.face_areas, m.vertex_normals, parallel);
 }
 
 // +1 if the mesh's faces are oriented outwards (positive signed volume), -1 otherwise: what

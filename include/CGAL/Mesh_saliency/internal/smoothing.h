@@ -32,23 +32,31 @@ namespace CGAL {
 namespace Mesh_saliency {
 namespace internal {
 
-// The face normals and areas, the total area, the vertex normals and the orientation, from the
-// points (after they moved); per face and per vertex on TBB's threads if `parallel`, the sums in
-// face order either way.
-inline void update_geometry(Mesh_arrays& m, bool parallel)
+// What the smoothing moves: the points, and the normals and areas that follow from them, over a
+// mesh's connectivity that it does not copy (the probe of smooth_noisy_mesh() smooths most meshes
+// only to find them not noisy).
+struct Moved_geometry
 {
-  for_each_block(m.number_of_faces, parallel, [&](std::size_t first, std::size_t last) {
+  Array<Vec3> points, face_normals, vertex_normals;
+  Array<double> face_areas;
+};
+
+// The face normals and areas and the vertex normals of `geometry`'s points, per face and per
+// vertex on TBB's threads if `parallel`.
+inline void update_geometry(const Mesh_arrays& connectivity, Moved_geometry& geometry, bool parallel)
+{
+  geometry.face_normals.resize(connectivity.number_of_faces);
+  geometry.face_areas.resize(connectivity.number_of_faces);
+  for_each_block(connectivity.number_of_faces, parallel, [&](std::size_t first, std::size_t last) {
     for(std::size_t f = first; f < last; ++f)
     {
-      const auto& fv = m.face_vertices[f];
-      set_face_normal_and_area(m, f, cross(m.points[fv[1]] - m.points[fv[0]], m.points[fv[2]] - m.points[fv[0]]));
+      const auto& fv = connectivity.face_vertices[f];
+      const auto& p = geometry.points;
+      set_face_normal_and_area(geometry.face_normals, geometry.face_areas, f,
+                               cross(p[fv[1]] - p[fv[0]], p[fv[2]] - p[fv[0]]));
     }
   });
-  m.total_area = 0;
-  for(std::size_t f = 0; f < m.number_of_faces; ++f)
-    m.total_area += m.face_areas[f];
-  set_vertex_normals(m, parallel);
-  m.orientation = outward_orientation(m);
+  set_vertex_normals(connectivity, geometry.face_normals, geometry.face_areas, geometry.vertex_normals, parallel);
 }
 
 // on_border[v] is 1 for the vertices of border edges: the smoothing keeps them where they are.
@@ -63,53 +71,58 @@ inline std::vector<char> border_vertices(const Mesh_arrays& m)
 }
 
 // The mean of the neighbours of vertex v, which has at least one: v plus its umbrella vector.
-inline Vec3 neighbour_mean(const Mesh_arrays& m, std::size_t v)
+inline Vec3 neighbour_mean(const Mesh_arrays& connectivity, const Array<Vec3>& points, std::size_t v)
 {
+  const Compressed_rows& neighbors = connectivity.vertex_neighbors;
   Vec3 sum{0, 0, 0};
-  for(std::size_t j = m.vertex_neighbors.begin(v); j < m.vertex_neighbors.end(v); ++j)
-    sum = sum + m.points[m.vertex_neighbors.items[j]];
-  return (1.0 / double(m.vertex_neighbors.size(v))) * sum;
+  for(std::size_t j = neighbors.begin(v); j < neighbors.end(v); ++j)
+    sum = sum + points[neighbors.items[j]];
+  return (1.0 / double(neighbors.size(v))) * sum;
 }
 
 // `iterations` lambda|mu pairs with the umbrella operator (lambda = 0.5, mu = -0.53: the
 // pass band of Taubin 1995), the vertices `on_border` kept; then the normals and areas again.
 // Each step moves every vertex from the points before it, so that the vertices can move on
 // TBB's threads (`parallel`) with the same result.
-inline void taubin_smoothing(Mesh_arrays& m, unsigned iterations, const std::vector<char>& on_border,
-                             bool parallel = false)
+inline void taubin_smoothing(const Mesh_arrays& connectivity, Moved_geometry& geometry, unsigned iterations,
+                             const std::vector<char>& on_border, bool parallel = false)
 {
   if(iterations == 0)
     return;
-  Array<Vec3> moved(m.number_of_vertices); // every element written before it is read
+  Array<Vec3>& points = geometry.points;
+  Array<Vec3> moved(connectivity.number_of_vertices); // every element written before it is read
   auto step = [&](double factor) {
-    for_each_block(m.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
+    for_each_block(connectivity.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
       for(std::size_t v = first; v < last; ++v)
-        moved[v] = m.vertex_neighbors.size(v) == 0 || on_border[v]
-                       ? m.points[v]
-                       : m.points[v] + factor * (neighbour_mean(m, v) - m.points[v]);
+        moved[v] = connectivity.vertex_neighbors.size(v) == 0 || on_border[v]
+                       ? points[v]
+                       : points[v] + factor * (neighbour_mean(connectivity, points, v) - points[v]);
     });
-    m.points.swap(moved);
+    points.swap(moved);
   };
   for(unsigned i = 0; i < iterations; ++i)
   {
     step(0.5);
     step(-0.53);
   }
-  update_geometry(m, parallel);
+  update_geometry(connectivity, geometry, parallel);
 }
 
 // How rough the surface is at the scale of its edges: the median, over the vertices not on a
 // border, of the umbrella vector's component along the vertex normal, relative to the mean edge
 // length. The benchmark's 190 development models: 0 to 0.123 clean, 0.063 to 0.176 with normal
 // noise of 0.2 mean edge lengths (so the roughness alone does not tell noise from curvature).
-inline double roughness(const Mesh_arrays& m, const std::vector<char>& on_border)
+// `points` and `vertex_normals` are those of `connectivity` or of a Moved_geometry over it.
+inline double roughness(const Mesh_arrays& connectivity, const Array<Vec3>& points, const Array<Vec3>& vertex_normals,
+                        const std::vector<char>& on_border)
 {
+  const Mesh_arrays& m = connectivity;
   double edge_sum = 0;
   std::size_t edges = 0;
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
     for(int j = 0; j < 3; ++j)
     {
-      edge_sum += distance(m.points[m.face_vertices[f][j]], m.points[m.face_vertices[f][(j + 1) % 3]]);
+      edge_sum += distance(points[m.face_vertices[f][j]], points[m.face_vertices[f][(j + 1) % 3]]);
       ++edges;
     }
   if(edges == 0 || !(edge_sum > 0))
@@ -119,7 +132,7 @@ inline double roughness(const Mesh_arrays& m, const std::vector<char>& on_border
   offsets.reserve(m.number_of_vertices);
   for(std::size_t v = 0; v < m.number_of_vertices; ++v)
     if(m.vertex_neighbors.size(v) > 0 && !on_border[v])
-      offsets.push_back(std::fabs(dot(neighbour_mean(m, v) - m.points[v], m.vertex_normals[v])) / mean_edge);
+      offsets.push_back(std::fabs(dot(neighbour_mean(m, points, v) - points[v], vertex_normals[v])) / mean_edge);
   if(offsets.empty())
     return 0;
   std::nth_element(offsets.begin(), offsets.begin() + std::ptrdiff_t(offsets.size() / 2), offsets.end());
@@ -169,6 +182,7 @@ struct Noise_settings
 // mesh's copy, `smoothed`, then gets pairs until its roughness is at most `settings.roughness`
 // (at most `settings.maximum_iterations`), then `smoothing_factor` - 1 times as many again.
 // Returns the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy.
+// The pairs move a copy of the points alone: only a noisy mesh's connectivity is copied.
 // Linear in the mesh's size: each pair and each roughness is one pass, and there are at most
 // smoothing_factor * maximum_iterations + 3 pairs.
 inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings& settings, Mesh_arrays& smoothed,
@@ -178,27 +192,41 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   if(!std::isfinite(settings.detection) || mesh.number_of_faces == 0)
     return 0;
   const std::vector<char> on_border = border_vertices(mesh);
-  const double initial = roughness(mesh, on_border);
+  const double initial = roughness(mesh, mesh.points, mesh.vertex_normals, on_border);
   if(!(initial > settings.roughness))
     return 0;
   const unsigned probe = 3;
-  smoothed = mesh;
-  taubin_smoothing(smoothed, probe, on_border, parallel);
-  double current = roughness(smoothed, on_border);
+  Moved_geometry geometry;
+  geometry.points = mesh.points;
+  taubin_smoothing(mesh, geometry, probe, on_border, parallel);
+  double current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
   if(!(initial - current > settings.detection))
-  {
-    smoothed = Mesh_arrays();
     return 0;
-  }
   unsigned done = probe;
   while(done < settings.maximum_iterations && current > settings.roughness)
   {
-    taubin_smoothing(smoothed, 1, on_border, parallel);
+    taubin_smoothing(mesh, geometry, 1, on_border, parallel);
     ++done;
-    current = roughness(smoothed, on_border);
+    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
   }
   const unsigned more = unsigned(std::lround((settings.smoothing_factor - 1) * double(done)));
-  taubin_smoothing(smoothed, more, on_border, parallel);
+  taubin_smoothing(mesh, geometry, more, on_border, parallel);
+
+  // the input's connectivity, and the moved geometry (every member of Mesh_arrays)
+  smoothed.number_of_vertices = mesh.number_of_vertices;
+  smoothed.number_of_faces = mesh.number_of_faces;
+  smoothed.face_vertices = mesh.face_vertices;
+  smoothed.face_neighbors = mesh.face_neighbors;
+  smoothed.vertex_neighbors = mesh.vertex_neighbors;
+  smoothed.vertex_faces = mesh.vertex_faces;
+  smoothed.points.swap(geometry.points);
+  smoothed.face_normals.swap(geometry.face_normals);
+  smoothed.vertex_normals.swap(geometry.vertex_normals);
+  smoothed.face_areas.swap(geometry.face_areas);
+  smoothed.total_area = 0;
+  for(double area : smoothed.face_areas)
+    smoothed.total_area += area;
+  smoothed.orientation = outward_orientation(smoothed);
   return done + more;
 }
 
