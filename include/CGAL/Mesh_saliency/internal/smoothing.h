@@ -39,6 +39,7 @@ struct Moved_geometry
 {
   Array<Vec3> points, face_normals, vertex_normals;
   Array<double> face_areas;
+  Array<Vec3> next_points; // scratch of taubin_smoothing(), kept so that each pair costs no fresh memory
 };
 
 // The face normals and areas and the vertex normals of `geometry`'s points, per face and per
@@ -90,7 +91,8 @@ inline void taubin_smoothing(const Mesh_arrays& connectivity, Moved_geometry& ge
   if(iterations == 0)
     return;
   Array<Vec3>& points = geometry.points;
-  Array<Vec3> moved(connectivity.number_of_vertices); // every element written before it is read
+  Array<Vec3>& moved = geometry.next_points;
+  moved.resize(connectivity.number_of_vertices); // every element written before it is read
   auto step = [&](double factor) {
     for_each_block(connectivity.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
       for(std::size_t v = first; v < last; ++v)
