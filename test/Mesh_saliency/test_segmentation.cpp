@@ -161,8 +161,12 @@ BOOST_AUTO_TEST_CASE(normal_noise_is_smoothed_away_and_the_parts_stay)
   BOOST_TEST(smoothed.number_of_vertices == noisy_arrays.number_of_vertices);
   BOOST_TEST((smoothed.face_vertices == noisy_arrays.face_vertices));
   BOOST_TEST((smoothed.face_neighbors == noisy_arrays.face_neighbors));
-  BOOST_TEST((smoothed.vertex_neighbors.items == noisy_arrays.vertex_neighbors.items));
-  BOOST_TEST((smoothed.vertex_faces.offsets == noisy_arrays.vertex_faces.offsets));
+  for(const auto& [copied, input] : {std::make_pair(&smoothed.vertex_neighbors, &noisy_arrays.vertex_neighbors),
+                                     std::make_pair(&smoothed.vertex_faces, &noisy_arrays.vertex_faces)})
+  {
+    BOOST_TEST((copied->offsets == input->offsets));
+    BOOST_TEST((copied->items == input->items));
+  }
   BOOST_TEST(!(smoothed.points == noisy_arrays.points));
   using msi::operator-;
   double area_sum = 0;

@@ -140,8 +140,8 @@ inline void set_face_normal_and_area(Mesh_arrays& m, std::size_t f, const Vec3& 
 // Area-weighted vertex normals, from the face normals: degenerate faces add nothing.
 // Each vertex sums its own row of incident faces, in the row's order, so the sums are the same
 // in parallel. (A scatter over the faces would be sequential; at a non-manifold vertex, the
-// row holds what the halfedge circulation reaches, as for the rings.)
-// Those of `connectivity`'s faces with the given normals and areas (of points that moved).
+// row holds what the halfedge circulation reaches, as for the rings.) The faces are
+// `connectivity`'s, their normals and areas given apart (those of points that moved, or its own).
 inline void set_vertex_normals(const Mesh_arrays& connectivity, const Array<Vec3>& face_normals,
                                const Array<double>& face_areas, Array<Vec3>& vertex_normals, bool parallel)
 {
