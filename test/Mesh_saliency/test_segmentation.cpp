@@ -23,6 +23,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <tuple>
 
 // One suite per file, named after the file: CTest runs it alone (--run_test=test_segmentation).
 BOOST_AUTO_TEST_SUITE(test_segmentation)
@@ -832,8 +833,17 @@ std::vector<char> cut_on_csr_graph(const std::vector<std::pair<std::size_t, std:
                                     boost::make_iterator_property_map(predecessor.begin(), vertex),
                                     boost::make_iterator_property_map(color.begin(), vertex),
                                     boost::make_iterator_property_map(distance.begin(), vertex), vertex, s, t);
-  std::vector<char> side(n);
-  for(std::size_t v = 0; v < n; ++v) side[v] = color[v] == boost::black_color;
+  // the source side: what the residual network reaches from the source
+  std::vector<char> side(n, 0);
+  std::vector<std::size_t> queue{s};
+  side[s] = 1;
+  for(std::size_t head = 0; head < queue.size(); ++head)
+    for(Edge e : boost::make_iterator_range(out_edges(queue[head], graph)))
+      if(residual[get(index, e)] > 0 && !side[target(e, graph)])
+      {
+        side[target(e, graph)] = 1;
+        queue.push_back(target(e, graph));
+      }
   return side;
 }
 
@@ -884,6 +894,105 @@ BOOST_AUTO_TEST_CASE(the_reused_flow_network_cuts_as_a_fresh_graph_and_minimally
         best = (std::min)(best, cut_capacity([&](std::size_t v) { return v == source || (v < n - 2 && (mask >> v & 1)); }));
       BOOST_TEST(found == best, boost::test_tools::tolerance(1e-12));
     }
+  }
+}
+
+// Small random networks with many parallel arcs and some loops, capacities in quarters (which
+// sum exactly), source arcs out of the source and sink arcs into the sink, as the cuts make them.
+struct Random_network
+{
+  std::size_t n, source, sink;
+  std::vector<std::tuple<std::size_t, std::size_t, double, double>> pairs; // u, v, capacity u -> v and v -> u
+
+  Random_network(std::size_t nodes, std::mt19937& random) : n(nodes), source(nodes - 2), sink(nodes - 1)
+  {
+    std::uniform_int_distribution<std::size_t> node(0, n - 1);
+    std::uniform_int_distribution<int> quarters(1, 8);
+    for(std::size_t i = 0; i < 6 * n; ++i)
+    {
+      std::size_t u = node(random), v = node(random);
+      if(v == source || u == sink) std::swap(u, v);
+      if(u == sink || v == source) continue; // between the terminals
+      const double c = 0.25 * quarters(random);
+      pairs.emplace_back(u, v, c, (u == source || v == sink) ? 0.0 : c);
+    }
+  }
+  void fill(msi::Flow_network& network) const
+  {
+    network.clear(n);
+    for(const auto& [u, v, c, back] : pairs) network.add_arc_pair(msi::Index(u), msi::Index(v), c, back);
+  }
+  double capacity(const std::function<bool(std::size_t)>& in_source) const
+  {
+    double sum = 0;
+    for(const auto& [u, v, c, back] : pairs)
+    {
+      if(in_source(u) && !in_source(v)) sum += c;
+      if(in_source(v) && !in_source(u)) sum += back;
+    }
+    return sum;
+  }
+  double minimum_by_enumeration() const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t mask = 0; mask < (std::size_t(1) << (n - 2)); ++mask)
+      best = (std::min)(best, capacity([&](std::size_t v) { return v == source || (v < n - 2 && (mask >> v & 1)); }));
+    return best;
+  }
+};
+
+BOOST_AUTO_TEST_CASE(the_cut_is_minimal_on_networks_with_parallel_arcs)
+{
+  // the colours of Boost's source tree gave a cut above the minimum on 49 of these 400
+  // networks; the residual network's reach gives the minimum on all
+  std::mt19937 random(3);
+  msi::Flow_network network;
+  std::vector<char> side;
+  std::size_t above = 0;
+  for(std::size_t trial = 0; trial < 400; ++trial)
+  {
+    const Random_network graph(5 + trial % 8, random);
+    graph.fill(network);
+    msi::minimum_cut(network, msi::Index(graph.source), msi::Index(graph.sink), side);
+    BOOST_TEST(side[graph.source] == 1);
+    BOOST_TEST(side[graph.sink] == 0);
+    above += graph.capacity([&](std::size_t v) { return side[v] != 0; }) != graph.minimum_by_enumeration();
+  }
+  BOOST_TEST(above == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(merging_parallel_arcs_keeps_the_capacities_and_the_cut)
+{
+  std::mt19937 random(5);
+  msi::Flow_network merged, plain;
+  std::vector<char> merged_side, plain_side;
+  for(std::size_t n : {6u, 12u, 30u, 7u, 200u})
+  {
+    const Random_network graph(n, random);
+    graph.fill(merged);
+    graph.fill(plain);
+    merged.merge_parallel_arcs();
+    std::set<std::pair<std::size_t, std::size_t>> distinct;
+    std::map<std::pair<std::size_t, std::size_t>, double> expected;
+    for(const auto& [u, v, c, back] : graph.pairs)
+      if(u != v)
+      {
+        distinct.emplace((std::min)(u, v), (std::max)(u, v));
+        expected[{u, v}] += c;
+        expected[{v, u}] += back;
+      }
+    BOOST_TEST(merged.number_of_arcs() == 2 * distinct.size());
+    msi::minimum_cut(merged, msi::Index(graph.source), msi::Index(graph.sink), merged_side);
+    msi::minimum_cut(plain, msi::Index(graph.source), msi::Index(graph.sink), plain_side);
+    // after the cut, the arcs are those of the merged network: one per ordered pair of nodes,
+    // with the sum of the parallel arcs' capacities
+    std::map<std::pair<std::size_t, std::size_t>, double> found;
+    for(msi::Index a = 0; a < msi::Index(merged.number_of_arcs()); ++a)
+      found[{merged.arc_source(a), merged.arc_target(a)}] += merged.arc_capacity(a);
+    BOOST_TEST((found == expected));
+    BOOST_TEST(merged_side == plain_side, boost::test_tools::per_element());
+    if(n <= 12)
+      BOOST_TEST(graph.capacity([&](std::size_t v) { return merged_side[v] != 0; }) == graph.minimum_by_enumeration());
   }
 }
 

@@ -202,6 +202,8 @@ std::vector<Index> smooth_part_boundary(const Mesh_arrays& mesh, const Dual_grap
     const bool terminal = a.to != Role::FUZZY;
     network.add_arc_pair(from, to, c, terminal ? 0.0 : c);
   }
+  if(settings.cluster_radius > 0)
+    network.merge_parallel_arcs();
   std::vector<char>& in_source_side = cut.source_side;
   minimum_cut(network, source_node, sink_node, in_source_side);
   // new part: the faces beyond the fuzzy region inside, plus the fuzzy faces on the source side

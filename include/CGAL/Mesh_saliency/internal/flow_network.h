@@ -20,6 +20,7 @@
 #include <boost/iterator/counting_iterator.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -73,12 +74,59 @@ public:
     added_capacity_.push_back(capacity_vu);
   }
 
+  // Makes the arc pairs between the same two nodes one pair, whose capacity in each direction
+  // is their sum, and drops the pairs from a node to itself: the same network for a minimum
+  // cut, with fewer arcs to scan. (The coarse cut's clusters share many mesh edges each.)
+  // Linear in the number of arcs and nodes: the pairs are grouped by their smaller node with
+  // a counting sort, and in each group the pair of every other node is found by a stamp.
+  void merge_parallel_arcs()
+  {
+    const std::size_t n = number_of_nodes_, pairs = added_from_.size() / 2;
+    const auto owner_of = [&](std::size_t p) { return std::min(added_from_[2 * p], added_to_[2 * p]); };
+    first_arc_.assign(n + 1, 0);
+    for(std::size_t p = 0; p < pairs; ++p) ++first_arc_[owner_of(p) + 1];
+    for(std::size_t v = 0; v < n; ++v) first_arc_[v + 1] += first_arc_[v];
+    next_slot_.assign(first_arc_.begin(), first_arc_.end() - 1);
+    position_.resize(pairs);
+    for(std::size_t p = 0; p < pairs; ++p) position_[next_slot_[owner_of(p)]++] = Index(p);
+    merged_from_.clear();
+    merged_to_.clear();
+    merged_capacity_.clear();
+    pair_owner_.assign(n, no_index);
+    pair_slot_.resize(n);
+    for(Node owner = 0; owner < Node(n); ++owner)
+      for(Index k = first_arc_[owner]; k < first_arc_[owner + 1]; ++k)
+      {
+        const std::size_t p = position_[k];
+        const Node u = added_from_[2 * p], v = added_to_[2 * p];
+        if(u == v) continue;
+        const Node other = (u == owner) ? v : u;
+        const double outward = added_capacity_[(u == owner) ? 2 * p : 2 * p + 1];
+        const double inward = added_capacity_[(u == owner) ? 2 * p + 1 : 2 * p];
+        if(pair_owner_[other] == owner)
+        {
+          merged_capacity_[2 * pair_slot_[other]] += outward;
+          merged_capacity_[2 * pair_slot_[other] + 1] += inward;
+          continue;
+        }
+        pair_owner_[other] = owner;
+        pair_slot_[other] = Index(merged_from_.size() / 2);
+        merged_from_.insert(merged_from_.end(), {owner, other});
+        merged_to_.insert(merged_to_.end(), {other, owner});
+        merged_capacity_.insert(merged_capacity_.end(), {outward, inward});
+      }
+    added_from_.swap(merged_from_);
+    added_to_.swap(merged_to_);
+    added_capacity_.swap(merged_capacity_);
+  }
+
   std::size_t number_of_nodes() const { return number_of_nodes_; }
   std::size_t number_of_arcs() const { return added_from_.size(); }
 
   // graph access for Boost.Graph
   Node arc_source(Arc a) const { return arc_source_[a]; }
   Node arc_target(Arc a) const { return arc_target_[a]; }
+  double arc_capacity(Arc a) const { return arc_capacity_[a]; }
   Arc first_arc(Node v) const { return first_arc_[v]; }
   Arc end_arc(Node v) const { return first_arc_[v + 1]; }
 
@@ -112,7 +160,10 @@ private:
   std::size_t number_of_nodes_ = 0;
   std::vector<Node> added_from_, added_to_;
   std::vector<double> added_capacity_;
+  std::vector<Node> merged_from_, merged_to_, pair_owner_, pair_slot_; // scratch of merge_parallel_arcs()
+  std::vector<double> merged_capacity_;
   std::vector<Arc> first_arc_, next_slot_, position_, arc_source_, arc_target_, reverse_, predecessor_;
+  std::vector<Index> reached_; // the breadth-first queue of minimum_cut()
   std::vector<double> arc_capacity_, residual_;
   std::vector<boost::default_color_type> color_;
   std::vector<long> distance_;
@@ -139,7 +190,11 @@ inline Index source(Index a, const Flow_network& g) { return g.arc_source(a); }
 inline Index target(Index a, const Flow_network& g) { return g.arc_target(a); }
 
 // Minimum s-t cut by Boost.Graph's Boykov-Kolmogorov max flow: sets source_side[v] to whether
-// node v is on the source side (the nodes the residual network reaches from the source).
+// node v is on the source side, the nodes that the residual network of the maximum flow
+// reaches from the source: the minimum cut with the fewest source nodes, the same set for
+// every maximum flow. (Not the colours of the algorithm's source tree: on a network with
+// parallel arcs, Boost's trees can end without some of the nodes the residual network
+// reaches: a cut above the minimum, on 49 of the 400 small random networks of a test.)
 inline void minimum_cut(Flow_network& network, Index source, Index sink, std::vector<char>& source_side)
 {
   network.build_adjacency();
@@ -158,10 +213,23 @@ inline void minimum_cut(Flow_network& network, Index source, Index sink, std::ve
                                     boost::make_iterator_property_map(network.color_.begin(), identity),
                                     boost::make_iterator_property_map(network.distance_.begin(), identity), identity,
                                     source, sink);
-  // Boykov-Kolmogorov colours the source tree black
-  source_side.resize(n);
-  for(std::size_t v = 0; v < n; ++v)
-    source_side[v] = (network.color_[v] == boost::black_color);
+  source_side.assign(n, 0);
+  std::vector<Index>& reached = network.reached_;
+  reached.assign(1, source);
+  source_side[source] = 1;
+  for(std::size_t head = 0; head < reached.size(); ++head)
+  {
+    const Index u = reached[head];
+    for(Index a = network.first_arc(u); a < network.end_arc(u); ++a)
+    {
+      const Index v = network.arc_target_[a];
+      if(network.residual_[a] > 0 && !source_side[v])
+      {
+        source_side[v] = 1;
+        reached.push_back(v);
+      }
+    }
+  }
 }
 
 } // namespace internal
