@@ -77,44 +77,40 @@ public:
   // Makes the arc pairs between the same two nodes one pair, whose capacity in each direction
   // is their sum, and drops the pairs from a node to itself: the same network for a minimum
   // cut, with fewer arcs to scan. (The coarse cut's clusters share many mesh edges each.)
-  // Linear in the number of arcs and nodes: the pairs are grouped by their smaller node with
-  // a counting sort, and in each group the pair of every other node is found by a stamp.
+  // Linear in the number of arcs and nodes: the pairs are grouped by their smaller node, and in
+  // each group the merged pair of every other node is found by a stamp.
   void merge_parallel_arcs()
   {
-    const std::size_t n = number_of_nodes_, pairs = added_from_.size() / 2;
-    const auto owner_of = [&](std::size_t p) { return std::min(added_from_[2 * p], added_to_[2 * p]); };
-    first_arc_.assign(n + 1, 0);
-    for(std::size_t p = 0; p < pairs; ++p) ++first_arc_[owner_of(p) + 1];
-    for(std::size_t v = 0; v < n; ++v) first_arc_[v + 1] += first_arc_[v];
-    next_slot_.assign(first_arc_.begin(), first_arc_.end() - 1);
-    position_.resize(pairs);
-    for(std::size_t p = 0; p < pairs; ++p) position_[next_slot_[owner_of(p)]++] = Index(p);
+    const std::size_t pairs = added_from_.size() / 2;
+    const auto owner_of = [&](std::size_t p) { return (std::min)(added_from_[2 * p], added_to_[2 * p]); };
+    sort_by_node(pairs, owner_of);
+    pair_order_.resize(pairs);
+    for(std::size_t p = 0; p < pairs; ++p) pair_order_[position_[p]] = Index(p);
     merged_from_.clear();
     merged_to_.clear();
     merged_capacity_.clear();
-    pair_owner_.assign(n, no_index);
-    pair_slot_.resize(n);
-    for(Node owner = 0; owner < Node(n); ++owner)
-      for(Index k = first_arc_[owner]; k < first_arc_[owner + 1]; ++k)
+    pair_owner_.assign(number_of_nodes_, no_index);
+    pair_slot_.resize(number_of_nodes_);
+    for(Index p : pair_order_) // by owner, each owner's pairs in the order they were added
+    {
+      const Node owner = owner_of(p), u = added_from_[2 * p], v = added_to_[2 * p];
+      if(u == v) continue;
+      const bool from_owner = (u == owner);
+      const Node other = from_owner ? v : u;
+      const double outward = added_capacity_[from_owner ? 2 * p : 2 * p + 1];
+      const double inward = added_capacity_[from_owner ? 2 * p + 1 : 2 * p];
+      if(pair_owner_[other] == owner)
       {
-        const std::size_t p = position_[k];
-        const Node u = added_from_[2 * p], v = added_to_[2 * p];
-        if(u == v) continue;
-        const Node other = (u == owner) ? v : u;
-        const double outward = added_capacity_[(u == owner) ? 2 * p : 2 * p + 1];
-        const double inward = added_capacity_[(u == owner) ? 2 * p + 1 : 2 * p];
-        if(pair_owner_[other] == owner)
-        {
-          merged_capacity_[2 * pair_slot_[other]] += outward;
-          merged_capacity_[2 * pair_slot_[other] + 1] += inward;
-          continue;
-        }
-        pair_owner_[other] = owner;
-        pair_slot_[other] = Index(merged_from_.size() / 2);
-        merged_from_.insert(merged_from_.end(), {owner, other});
-        merged_to_.insert(merged_to_.end(), {other, owner});
-        merged_capacity_.insert(merged_capacity_.end(), {outward, inward});
+        merged_capacity_[2 * pair_slot_[other]] += outward;
+        merged_capacity_[2 * pair_slot_[other] + 1] += inward;
+        continue;
       }
+      pair_owner_[other] = owner;
+      pair_slot_[other] = Index(merged_from_.size() / 2);
+      merged_from_.insert(merged_from_.end(), {owner, other});
+      merged_to_.insert(merged_to_.end(), {other, owner});
+      merged_capacity_.insert(merged_capacity_.end(), {outward, inward});
+    }
     added_from_.swap(merged_from_);
     added_to_.swap(merged_to_);
     added_capacity_.swap(merged_capacity_);
@@ -133,16 +129,25 @@ public:
   friend void minimum_cut(Flow_network& network, Index source, Index sink, std::vector<char>& source_side);
 
 private:
-  // A stable counting sort of the added arcs by their source node.
-  void build_adjacency()
+  // A stable counting sort of `count` items by their node(i): first_arc_ becomes the offsets of
+  // each node's items, position_[i] the place of item i.
+  template <class NodeOf>
+  void sort_by_node(std::size_t count, const NodeOf& node)
   {
-    const std::size_t n = number_of_nodes_, m = added_from_.size();
+    const std::size_t n = number_of_nodes_;
     first_arc_.assign(n + 1, 0);
-    for(Node u : added_from_) ++first_arc_[u + 1];
+    for(std::size_t i = 0; i < count; ++i) ++first_arc_[node(i) + 1];
     for(std::size_t v = 0; v < n; ++v) first_arc_[v + 1] += first_arc_[v];
     next_slot_.assign(first_arc_.begin(), first_arc_.end() - 1);
-    position_.resize(m);
-    for(std::size_t i = 0; i < m; ++i) position_[i] = next_slot_[added_from_[i]]++;
+    position_.resize(count);
+    for(std::size_t i = 0; i < count; ++i) position_[i] = next_slot_[node(i)]++;
+  }
+
+  // The added arcs sorted by their source node, each with its reverse.
+  void build_adjacency()
+  {
+    const std::size_t m = added_from_.size();
+    sort_by_node(m, [&](std::size_t i) { return added_from_[i]; });
     arc_source_.resize(m);
     arc_target_.resize(m);
     arc_capacity_.resize(m);
@@ -160,7 +165,7 @@ private:
   std::size_t number_of_nodes_ = 0;
   std::vector<Node> added_from_, added_to_;
   std::vector<double> added_capacity_;
-  std::vector<Node> merged_from_, merged_to_, pair_owner_, pair_slot_; // scratch of merge_parallel_arcs()
+  std::vector<Node> merged_from_, merged_to_, pair_owner_, pair_slot_, pair_order_; // scratch of merge_parallel_arcs()
   std::vector<double> merged_capacity_;
   std::vector<Arc> first_arc_, next_slot_, position_, arc_source_, arc_target_, reverse_, predecessor_;
   std::vector<Index> reached_; // the breadth-first queue of minimum_cut()
