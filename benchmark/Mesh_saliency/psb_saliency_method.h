@@ -51,6 +51,8 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "short_boundary_score") s.short_boundary_score = value;
     else if(name == "settled_crease_ratio") s.settled_crease_ratio = value;
     else if(name == "protrusion_ratio") s.protrusion_ratio = value;
+    else if(name == "remainder_crease_ratio") s.remainder_crease_ratio = value;
+    else if(name == "noise_remainder_crease_ratio") s.noise.remainder_crease_ratio = value;
     else if(name == "noise_detection") s.noise.detection = value;
     else if(name == "noise_roughness") s.noise.roughness = value;
     else if(name == "noise_smoothing_factor") s.noise.smoothing_factor = value;

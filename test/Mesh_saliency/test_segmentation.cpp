@@ -234,6 +234,72 @@ BOOST_AUTO_TEST_CASE(a_deep_fuzzy_region_is_cut_coarse_to_fine)
   BOOST_CHECK_THROW(settings.check("test"), std::invalid_argument);
 }
 
+// The limbed sphere of pipeline_scaling, at 20,480 faces, cut coarse to fine with 16-ring
+// bands (as a fine mesh is): with the remainder boundary test on a clean mesh
+// (remainder_crease_ratio 0.5; by default it is only on for noisy meshes) the body is one
+// segment. Without it, parts grown on the smooth body are kept as chunks whose boundaries with
+// each other are each short for one of them, which the merging keeps (9 segments here, 10 at
+// 1.31M faces with the defaults: the open defect of benchmark/README.md).
+BOOST_AUTO_TEST_CASE(a_smooth_body_cut_coarse_to_fine_stays_one_segment)
+{
+  const Shape shape = ms::make_limbed_sphere(5, {{{0, 1, 0}, 0.45, 0.55}, {{1, 0.25, 0}, 0.3, 1.1},
+                                                 {{-1, 0.25, 0.1}, 0.3, 1.0}, {{0.45, -1, 0}, 0.35, 1.3},
+                                                 {{-0.45, -1, -0.1}, 0.35, 1.2}});
+  const auto mesh = to_mesh<Surface_mesh>(shape);
+  const msi::Mesh_arrays arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "test");
+  msi::Segmentation_settings settings;
+  msi::Vertex_factors factors;
+  const std::vector<double> saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors);
+  settings.maximum_band_depth = 16;
+  settings.remainder_crease_ratio = 0.5;
+  BOOST_REQUIRE_GT(msi::automatic_fuzzy_region_depth(arrays, settings.fuzzy_region_width), 16u);
+  std::vector<msi::Index> segment_of;
+  BOOST_TEST(msi::segment_mesh(arrays, saliency, settings, segment_of) == 6u);
+  const std::vector<std::size_t> ids(segment_of.begin(), segment_of.end());
+  BOOST_TEST(ms::rand_index(mesh, ids, shape.part_of_triangle).error < 0.02);
+  settings.remainder_crease_ratio = 0;
+  BOOST_TEST(msi::segment_mesh(arrays, saliency, settings, segment_of) > 6u);
+}
+
+// A part is set apart from the remainder by its crease, or by a short boundary; a cap of the
+// smooth body is not, even where it borders a limb taken before.
+BOOST_AUTO_TEST_CASE(the_remainder_boundary_test_tells_a_limb_from_a_piece_of_the_body)
+{
+  const Shape shape = ms::make_limbed_sphere(4, {{{0, 0, 1}, 0.4, 1.0}});
+  const msi::Mesh_arrays arrays =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
+  const msi::Segmentation_settings defaults;
+  msi::Remainder_boundary_test test(arrays, msi::mean_concavity(arrays), defaults.concavity_threshold,
+                                    0.5 * defaults.crease_fraction, 0.0,
+                                    defaults.protrusion_ratio);
+  std::vector<msi::Index> limb, cap_at_limb, cap_far;
+  for(std::size_t f = 0; f < arrays.number_of_faces; ++f)
+  {
+    const double z = shape.points[shape.triangles[f][0]][2];
+    if(shape.part_of_triangle[f] == 1) limb.push_back(msi::Index(f));
+    else if(z > 0.6) cap_at_limb.push_back(msi::Index(f)); // a ring around the limb's base
+    else if(z < -0.6) cap_far.push_back(msi::Index(f));
+  }
+  BOOST_REQUIRE(!limb.empty() && !cap_at_limb.empty() && !cap_far.empty());
+  std::vector<msi::Index> segment_of(arrays.number_of_faces, msi::no_index);
+  BOOST_TEST(test.sets_apart(limb, segment_of));
+  BOOST_TEST(!test.sets_apart(cap_far, segment_of));
+  // the ring's inner boundary is the limb's crease: it counts while the limb is in the
+  // remainder, and no longer once the limb is a segment
+  BOOST_TEST(test.sets_apart(cap_at_limb, segment_of));
+  for(msi::Index f : limb) segment_of[f] = 0;
+  BOOST_TEST(!test.sets_apart(cap_at_limb, segment_of));
+  msi::Remainder_boundary_test off(arrays, msi::mean_concavity(arrays), defaults.concavity_threshold, 0.0, 0.0,
+                                   defaults.protrusion_ratio);
+  BOOST_TEST(off.sets_apart(cap_far, segment_of));
+  msi::Segmentation_settings invalid;
+  invalid.remainder_crease_ratio = -0.5;
+  BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+  invalid = defaults;
+  invalid.noise.remainder_crease_ratio = std::numeric_limits<double>::quiet_NaN();
+  BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(automatic_fuzzy_region_depth_follows_the_sampling)
 {
   const msi::Mesh_arrays coarse = msi::make_mesh_arrays(to_mesh<Surface_mesh>(ms::make_icosphere(4)),

@@ -191,6 +191,8 @@ struct Edge_geometry
   double length = 0;
   bool concave = false;
   double one_minus_cos = 0; // 1 - cos of the dihedral angle between the face normals
+  // in [0, 1]: (1 - cos dihedral) / 2 where the surface folds inwards, 0 where it is convex
+  double concavity() const { return concave ? 0.5 * one_minus_cos : 0.0; }
 };
 
 inline Edge_geometry edge_geometry(const Mesh_arrays& mesh, Index f, int side)
@@ -205,6 +207,24 @@ inline Edge_geometry edge_geometry(const Mesh_arrays& mesh, Index f, int side)
     if(c != a && c != b)
       e.concave = mesh.orientation * dot(mesh.face_normals[f], mesh.points[c] - mesh.points[a]) > 0;
   return e;
+}
+
+// The length-weighted mean of Edge_geometry::concavity() over the mesh's inner edges (0 without
+// any): what a crease is measured against, so that the test does not depend on the sampling.
+inline double mean_concavity(const Mesh_arrays& mesh)
+{
+  double length = 0, concavity = 0;
+  for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
+    for(int side = 0; side < 3; ++side)
+    {
+      const Index g = mesh.face_neighbors[f][side];
+      if(g == no_index || g < f)
+        continue;
+      const Edge_geometry e = edge_geometry(mesh, Index(f), side);
+      length += e.length;
+      concavity += e.length * e.concavity();
+    }
+  return length > 0 ? concavity / length : 0.0;
 }
 
 template <class TriangleMesh>

@@ -33,7 +33,9 @@ namespace internal {
 class Segment_table
 {
 public:
-  Segment_table(const Mesh_arrays& mesh, std::vector<Index>& segment_of) : mesh_(mesh), segment_of_(segment_of) {}
+  Segment_table(const Mesh_arrays& mesh, std::vector<Index>& segment_of)
+    : mean_concavity_(internal::mean_concavity(mesh)), mesh_(mesh), segment_of_(segment_of)
+  {}
 
   std::size_t add(std::vector<Index> faces)
   {
@@ -44,6 +46,7 @@ public:
     return faces_.size() - 1;
   }
   std::size_t size() const { return faces_.size(); }
+  double mean_concavity() const { return mean_concavity_; }
   double area(std::size_t s) const { return area_[s]; }
   const std::vector<Index>& faces(std::size_t s) const { return faces_[s]; }
 
@@ -227,30 +230,25 @@ public:
   {
     struct Boundary { double length = 0, concavity = 0, magnitude = 0; };
     std::map<std::pair<Index, Index>, Boundary> boundaries;
-    // one pass over the edges: the mesh's mean concavity, and each boundary edge's for the
-    // crease test that needs that mean
     struct Boundary_edge { Boundary* boundary; double length, concavity; };
     std::vector<Boundary_edge> boundary_edges;
-    Boundary all_edges;
     for(std::size_t f = 0; f < mesh_.number_of_faces; ++f)
       for(int side = 0; side < 3; ++side)
       {
         const Index g = mesh_.face_neighbors[f][side];
         if(g == no_index || g < f)
           continue;
-        const Edge_geometry e = edge_geometry(mesh_, Index(f), side);
-        const double concavity = e.concave ? 0.5 * e.one_minus_cos : 0.0;
-        all_edges.length += e.length;
-        all_edges.concavity += e.length * concavity;
         const Index s = segment_of_[f], t = segment_of_[g];
         if(s == t || s == no_index || t == no_index)
           continue;
+        const Edge_geometry e = edge_geometry(mesh_, Index(f), side);
+        const double concavity = e.concavity();
         Boundary& b = boundaries[std::minmax(s, t)];
         b.length += e.length;
         b.magnitude += e.length * concavity;
         boundary_edges.push_back({&b, e.length, concavity});
       }
-    const double mean_concavity = all_edges.length > 0 ? all_edges.concavity / all_edges.length : 0.0;
+    const double mean_concavity = mean_concavity_;
     // a boundary's score: the fraction of its length on crease edges, whose concavity is at
     // least `crease_factor` times the mesh's mean
     for(const Boundary_edge& e : boundary_edges)
@@ -346,6 +344,7 @@ public:
   }
 
 private:
+  double mean_concavity_;
   double crease_magnitude_ = 0, shortness_relief_ = 0;
   const Mesh_arrays& mesh_;
   std::vector<Index>& segment_of_;

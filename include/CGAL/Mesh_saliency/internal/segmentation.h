@@ -54,6 +54,7 @@ struct Segmentation_settings
   double crease_fraction = 0.4;      // MINIMA_RULE: boundaries with less of their length on creases merge
   double short_boundary_score = 2.0;  // MINIMA_RULE: below the automatic level, a short boundary counts as this times crease_fraction
   double settled_crease_ratio = 0.75; // MINIMA_RULE: boundaries below this times crease_fraction merge before the hierarchy's leaves
+  double remainder_crease_ratio = 0.0; // MINIMA_RULE: a main-loop part is kept only with this times crease_fraction of creases against the remainder, or a short boundary; 0: any part (see Remainder_boundary_test)
   double protrusion_ratio = 7.0;     // MINIMA_RULE: ... unless the smaller side is this many times the disk its boundary spans
   double sub_part_fraction = 1.0 / 3.0; // MINIMA_RULE: sub-parts are cut from a segment up to this fraction of it; 0: none
   double sub_part_growth_size = 0.5;    // MINIMA_RULE: a sub-part takes every face it reaches up to this times PR_min
@@ -90,6 +91,8 @@ struct Segmentation_settings
       fail("short_boundary_score must be finite and non-negative");
     if(!(settled_crease_ratio >= 0 && settled_crease_ratio <= 1))
       fail("settled_crease_ratio must lie in [0, 1]");
+    if(!(remainder_crease_ratio >= 0) || !std::isfinite(remainder_crease_ratio))
+      fail("remainder_crease_ratio must be finite and non-negative");
     if(!(protrusion_ratio >= 0)) // +infinity: no boundary is kept for its protrusion
       fail("protrusion_ratio must be non-negative");
     if(!(sub_part_fraction >= 0 && sub_part_fraction < 1))

@@ -69,6 +69,59 @@ inline void flag_vertices(const Mesh_arrays& mesh, const std::vector<Index>& fac
     for(Index v : mesh.face_vertices[f]) flag[v] = 1;
 }
 
+// MINIMA_RULE: whether a part that the main loop cut is set apart from the remainder (the faces
+// with no segment yet) as the merging would keep a boundary (Segment_table::merge_weak_boundaries):
+// its boundary with the remainder runs along crease edges over at least `threshold` of its
+// length (on a noisy mesh, scaled by the boundary's mean concavity over `crease_magnitude` times
+// the mesh's mean, when that is below 1), or it is short for the part. A part that is neither is
+// a piece of a smooth body that the cut left where it found no better place: refused, it does not
+// come back as body chunks whose boundaries with each other are each short for one of them,
+// which the merging keeps (the limbed sphere of pipeline_scaling at 1.31M faces came back in 10
+// segments). Its boundary with the parts taken before does not count: a body chunk next to a
+// limb borders the limb's crease.
+class Remainder_boundary_test
+{
+public:
+  Remainder_boundary_test(const Mesh_arrays& mesh, double mean_concavity, double crease_factor, double threshold,
+                          double crease_magnitude, double protrusion_ratio)
+    : mesh_(mesh), mean_concavity_(mean_concavity), crease_factor_(crease_factor), threshold_(threshold),
+      crease_magnitude_(crease_magnitude), protrusion_ratio_(protrusion_ratio)
+  {}
+
+  bool sets_apart(const std::vector<Index>& part, const std::vector<Index>& segment_of)
+  {
+    if(!(threshold_ > 0))
+      return true;
+    in_part_.resize(mesh_.number_of_faces, 0);
+    for(Index f : part) in_part_[f] = 1;
+    double length = 0, crease = 0, magnitude = 0;
+    for(Index f : part)
+      for(int side = 0; side < 3; ++side)
+      {
+        const Index g = mesh_.face_neighbors[f][side];
+        if(g == no_index || in_part_[g] || segment_of[g] != no_index)
+          continue;
+        const Edge_geometry e = edge_geometry(mesh_, f, side);
+        length += e.length;
+        magnitude += e.length * e.concavity();
+        if(e.concavity() > crease_factor_ * mean_concavity_)
+          crease += e.length;
+      }
+    for(Index f : part) in_part_[f] = 0;
+    if(!(length > 0)) // no boundary with the remainder (a whole component): nothing to judge
+      return true;
+    double score = crease / length;
+    if(crease_magnitude_ > 0 && mean_concavity_ > 0)
+      score *= (std::min)(1.0, magnitude / (length * crease_magnitude_ * mean_concavity_));
+    return score >= threshold_ || Segment_table::shortness(area_of(mesh_, part), length, protrusion_ratio_) >= 1;
+  }
+
+private:
+  const Mesh_arrays& mesh_;
+  double mean_concavity_, crease_factor_, threshold_, crease_magnitude_, protrusion_ratio_;
+  std::vector<char> in_part_;
+};
+
 // The two steps of one iteration of the segmentation, on the faces that `available` allows:
 // saliency-optimised region growing from a seed vertex, then the minimum cut of the grown
 // part's boundary. A fuzzy region deeper than `maximum_band_depth` rings is cut coarse to

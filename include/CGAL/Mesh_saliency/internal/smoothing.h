@@ -157,6 +157,9 @@ struct Noise_settings
   // ... except that the factor d becomes d + (1 - d) s^p, with s the shortness of the boundary's
   // smaller side for its whole perimeter and p this (Segment_table::set_crease_magnitude()); 0: d.
   double shortness_relief = 3;
+  // On a noisy mesh, Segmentation_settings::remainder_crease_ratio is this instead: a part of the
+  // main loop must pass the merging's own crease test against the remainder, or be short.
+  double remainder_crease_ratio = 1.0;
 
   void check(const char* function_name) const
   {
@@ -175,6 +178,8 @@ struct Noise_settings
       fail("the noise crease magnitude must be finite and non-negative");
     if(!(shortness_relief >= 0) || !std::isfinite(shortness_relief))
       fail("the noise shortness relief must be finite and non-negative");
+    if(!(remainder_crease_ratio >= 0) || !std::isfinite(remainder_crease_ratio))
+      fail("the noise remainder crease ratio must be finite and non-negative");
   }
 };
 
