@@ -103,7 +103,7 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
   // (before and after the smoothing), and its growth given up as soon as it is that large
   // (measured: this refusal takes 1 - RI from 0.140 to 0.134 on the development split).
   const double minimum_remainder = settings.minimum_part_size * mesh.total_area;
-  Remainder_boundary_test sets_apart(
+  Remainder_boundary_test remainder_test(
       mesh, segments.mean_concavity(), settings.concavity_threshold,
       merge_by_concavity ? (noisy ? settings.noise.remainder_crease_ratio : settings.remainder_crease_ratio) * settings.crease_fraction : 0.0,
       noisy ? settings.noise.crease_magnitude : 0.0, settings.protrusion_ratio);
@@ -128,7 +128,7 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
 
     std::vector<Index> smoothed = cutter.smooth(grown, available);
     if(smoothed.empty() || smoothed.size() >= remaining_faces ||
-       remaining_area - area_of(mesh, smoothed) < minimum_remainder || !sets_apart.sets_apart(smoothed, segment_of))
+       remaining_area - area_of(mesh, smoothed) < minimum_remainder || !remainder_test.sets_apart(smoothed, segment_of))
     {
       // Any vertex this growth reached would seed the same body again: none seeds any more.
       // (On a development-split octopus the body otherwise took the remaining 56 iterations,
