@@ -189,6 +189,17 @@ public:
     return short_area > 0 ? (std::min)(1.0, smaller_area / short_area) : 1.0;
   }
 
+  // In [0, 1]: how deep a boundary's creases are on a noisy mesh, its mean concavity (`magnitude`,
+  // the length-weighted sum of its edges' concavities, over `length`) over `crease_magnitude`
+  // times the mesh's mean, at most 1 (see set_crease_magnitude()); 1 where there is nothing to
+  // measure against (a clean mesh's 0 magnitude, a flat mesh, no length).
+  static double crease_depth(double magnitude, double length, double crease_magnitude, double mean_concavity)
+  {
+    if(!(crease_magnitude > 0 && mean_concavity > 0 && length > 0))
+      return 1.0;
+    return (std::min)(1.0, magnitude / (length * crease_magnitude * mean_concavity));
+  }
+
   // Minima rule: two segments whose shared boundary does not run along a concave crease are
   // not two parts. The concavity of an edge is (1 - cos dihedral) / 2 where the surface folds
   // inwards, 0 where it is convex; a crease edge is more than `crease_factor` times as
@@ -248,11 +259,10 @@ public:
         b.magnitude += e.length * concavity;
         boundary_edges.push_back({&b, e.length, concavity});
       }
-    const double mean_concavity = mean_concavity_;
     // a boundary's score: the fraction of its length on crease edges, whose concavity is at
     // least `crease_factor` times the mesh's mean
     for(const Boundary_edge& e : boundary_edges)
-      if(e.concavity > crease_factor * mean_concavity)
+      if(e.concavity > crease_factor * mean_concavity_)
         e.boundary->concavity += e.length;
     const double total_area = std::accumulate(area_.begin(), area_.end(), 0.0);
     std::size_t automatic = 0;
@@ -284,14 +294,11 @@ public:
           const double smaller_area = area_[smaller_side];
           const double length = it->second.length;
           const double short_part = shortness(smaller_area, length, protrusion_ratio);
-          if(crease_magnitude_ > 0 && mean_concavity > 0 && length > 0)
-          {
-            double depth = (std::min)(1.0, it->second.magnitude / (length * crease_magnitude_ * mean_concavity));
-            if(spare_short)
-              depth += (1.0 - depth) * std::pow(shortness(smaller_area, perimeter[smaller_side], protrusion_ratio),
-                                                shortness_relief_);
-            score *= depth;
-          }
+          double depth = crease_depth(it->second.magnitude, length, crease_magnitude_, mean_concavity_);
+          if(spare_short && depth < 1)
+            depth += (1.0 - depth) * std::pow(shortness(smaller_area, perimeter[smaller_side], protrusion_ratio),
+                                              shortness_relief_);
+          score *= depth;
           if(round == 0 && score >= threshold)
             continue;
           if(round == 0 && short_part >= 1)

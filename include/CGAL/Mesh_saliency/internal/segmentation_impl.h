@@ -103,10 +103,11 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
   // (before and after the smoothing), and its growth given up as soon as it is that large
   // (measured: this refusal takes 1 - RI from 0.140 to 0.134 on the development split).
   const double minimum_remainder = settings.minimum_part_size * mesh.total_area;
-  Remainder_boundary_test remainder_test(
-      mesh, segments.mean_concavity(), settings.concavity_threshold,
-      merge_by_concavity ? (noisy ? settings.noise.remainder_crease_ratio : settings.remainder_crease_ratio) * settings.crease_fraction : 0.0,
-      noisy ? settings.noise.crease_magnitude : 0.0, settings.protrusion_ratio);
+  const double remainder_crease_ratio =
+      !merge_by_concavity ? 0.0 : noisy ? settings.noise.remainder_crease_ratio : settings.remainder_crease_ratio;
+  Remainder_boundary_test remainder_test(mesh, segments.mean_concavity(), settings.concavity_threshold,
+                                         remainder_crease_ratio * settings.crease_fraction,
+                                         noisy ? settings.noise.crease_magnitude : 0.0, settings.protrusion_ratio);
   for(std::size_t iteration = 0;
       iteration < settings.maximum_iteration_depth && segments.size() + 1 < growth_budget; ++iteration)
   {

@@ -110,9 +110,7 @@ public:
     for(Index f : part) in_part_[f] = 0;
     if(!(length > 0)) // no boundary with the remainder (a whole component): nothing to judge
       return true;
-    double score = crease / length;
-    if(crease_magnitude_ > 0 && mean_concavity_ > 0)
-      score *= (std::min)(1.0, magnitude / (length * crease_magnitude_ * mean_concavity_));
+    const double score = crease / length * Segment_table::crease_depth(magnitude, length, crease_magnitude_, mean_concavity_);
     return score >= threshold_ || Segment_table::shortness(area_of(mesh_, part), length, protrusion_ratio_) >= 1;
   }
 
