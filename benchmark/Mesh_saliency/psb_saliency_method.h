@@ -54,6 +54,8 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "remainder_crease_ratio") s.remainder_crease_ratio = value;
     else if(name == "noise_remainder_crease_ratio") s.noise.remainder_crease_ratio = value;
     else if(name == "noise_detection") s.noise.detection = value;
+    else if(name == "noise_curvature_correlation") s.noise.curvature_correlation = value;
+    else if(name == "noise_correlation") s.noise.noise_correlation = value;
     else if(name == "noise_roughness") s.noise.roughness = value;
     else if(name == "noise_smoothing_factor") s.noise.smoothing_factor = value;
     else if(name == "noise_smoothing_iterations") s.noise.maximum_iterations = unsigned(value);

@@ -210,6 +210,61 @@ BOOST_AUTO_TEST_CASE(normal_noise_is_smoothed_away_and_the_parts_stay)
   BOOST_TEST(msi::segment_mesh(noisy_arrays, saliency, unhandled, segment_of) > 5u);
 }
 
+// A tube sampled by six edges around is curved at the scale of its edges: three Taubin pairs
+// take its roughness down as they take noise's (they shrink it), but neighbouring vertices are
+// offset alike, where noise offsets each on its own. The noise step leaves the tube alone (the
+// drop test alone would smooth it), and still finds the noise of a noisy shape, also by the
+// correlation alone.
+BOOST_AUTO_TEST_CASE(curvature_at_the_scale_of_the_edges_is_not_noise)
+{
+  const msi::Noise_settings noise;
+  msi::Noise_settings drop_only = noise;
+  drop_only.curvature_correlation = 1;
+  drop_only.noise_correlation = -1;
+  msi::Mesh_arrays smoothed;
+  const auto tube = msi::make_mesh_arrays(to_mesh<Surface_mesh>(capsule(0.2, 3.0, 6, 2, 8)), CGAL::parameters::default_values(), "test");
+  const std::vector<char> no_border(tube.number_of_vertices, 0);
+  msi::Moved_geometry probed;
+  probed.points = tube.points;
+  msi::taubin_smoothing(tube, probed, 3, no_border);
+  const double before = msi::roughness(tube, tube.points, tube.vertex_normals, no_border);
+  const double after = msi::roughness(tube, probed.points, probed.vertex_normals, no_border);
+  const double tube_correlation = msi::offset_correlation(tube, tube.points, tube.vertex_normals, no_border);
+  const auto noisy = msi::make_mesh_arrays(to_mesh<Surface_mesh>(with_normal_noise(ms::make_limbed_sphere(5, four_limbs), 0.2, 7)),
+                                           CGAL::parameters::default_values(), "test");
+  const double noisy_correlation =
+      msi::offset_correlation(noisy, noisy.points, noisy.vertex_normals, std::vector<char>(noisy.number_of_vertices, 0));
+  BOOST_TEST_MESSAGE("tube: roughness " << before << " -> " << after << ", offset correlation " << tube_correlation
+                     << "; noisy shape: offset correlation " << noisy_correlation);
+  BOOST_TEST(before > noise.roughness);
+  BOOST_TEST(before - after > noise.detection);
+  BOOST_TEST(tube_correlation > 0.9);
+  BOOST_TEST(tube_correlation <= 1.0);
+  BOOST_TEST(msi::smooth_noisy_mesh(tube, drop_only, smoothed) > 0u);
+  BOOST_TEST(msi::smooth_noisy_mesh(tube, noise, smoothed) == 0u);
+  BOOST_TEST(noisy_correlation < 0.3);
+  BOOST_TEST(noisy_correlation >= -1.0);
+  BOOST_TEST(msi::smooth_noisy_mesh(noisy, noise, smoothed) > 0u);
+  // where no drop would be large enough, the correlation alone finds the noise, and not the tube
+  msi::Noise_settings correlation_only = noise;
+  correlation_only.detection = 1.0;
+  BOOST_TEST(msi::smooth_noisy_mesh(noisy, correlation_only, smoothed) > 0u);
+  BOOST_TEST(msi::smooth_noisy_mesh(tube, correlation_only, smoothed) == 0u);
+  correlation_only.noise_correlation = -1;
+  BOOST_TEST(msi::smooth_noisy_mesh(noisy, correlation_only, smoothed) == 0u);
+
+  msi::Segmentation_settings invalid;
+  for(double value : {1.5, -2.0, std::numeric_limits<double>::quiet_NaN()})
+  {
+    invalid.noise.curvature_correlation = value;
+    BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+    invalid.noise = msi::Noise_settings();
+    invalid.noise.noise_correlation = value;
+    BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+    invalid.noise = msi::Noise_settings();
+  }
+}
+
 // A fuzzy region deeper than maximum_band_depth is cut coarse to fine: with that depth at 4
 // rings, on a mesh whose region is about 18 rings deep, the limbs are still cut at their creases.
 BOOST_AUTO_TEST_CASE(a_deep_fuzzy_region_is_cut_coarse_to_fine)

@@ -81,6 +81,14 @@ inline Vec3 neighbour_mean(const Mesh_arrays& connectivity, const Array<Vec3>& p
   return (1.0 / double(neighbors.size(v))) * sum;
 }
 
+// The umbrella vector of vertex v (which has neighbours) along its normal: how far the vertex
+// stands out of its neighbours' mean, signed (positive where they lie on the normal's side).
+inline double normal_offset(const Mesh_arrays& connectivity, const Array<Vec3>& points,
+                            const Array<Vec3>& vertex_normals, std::size_t v)
+{
+  return dot(neighbour_mean(connectivity, points, v) - points[v], vertex_normals[v]);
+}
+
 // `iterations` lambda|mu pairs with the umbrella operator (lambda = 0.5, mu = -0.53: the
 // pass band of Taubin 1995), the vertices `on_border` kept; then the normals and areas again.
 // Each step moves every vertex from the points before it, so that the vertices can move on
@@ -134,11 +142,46 @@ inline double roughness(const Mesh_arrays& connectivity, const Array<Vec3>& poin
   offsets.reserve(m.number_of_vertices);
   for(std::size_t v = 0; v < m.number_of_vertices; ++v)
     if(m.vertex_neighbors.size(v) > 0 && !on_border[v])
-      offsets.push_back(std::fabs(dot(neighbour_mean(m, points, v) - points[v], vertex_normals[v])) / mean_edge);
+      offsets.push_back(std::fabs(normal_offset(m, points, vertex_normals, v)) / mean_edge);
   if(offsets.empty())
     return 0;
   std::nth_element(offsets.begin(), offsets.begin() + std::ptrdiff_t(offsets.size() / 2), offsets.end());
   return offsets[offsets.size() / 2];
+}
+
+// How alike the offsets along the normal (normal_offset(), as in roughness())
+// of neighbouring vertices are: sum of o_u o_v over sum of (o_u^2 + o_v^2) / 2, over the edges
+// between vertices not on a border, in [-1, 1] (0 without any offset). Noise moves each vertex on
+// its own, and a vertex it raises lowers its neighbours' offsets: on the benchmark's 190
+// development models with noise of 0.1 to 0.4 mean edge lengths or 0.002 of the bounding box,
+// -0.23 to 0.49 (at most 0.44 among those found noisy). Curvature gives neighbours alike offsets,
+// also where a thin part is sampled by a few edges and the Taubin pairs take for noise what is
+// shape: 0.82 and 0.89 on the two octopuses remeshed to twice the mean edge length that the
+// roughness test alone finds noisy (one of them then lost all of its tentacles).
+inline double offset_correlation(const Mesh_arrays& connectivity, const Array<Vec3>& points,
+                                 const Array<Vec3>& vertex_normals, const std::vector<char>& on_border)
+{
+  const Mesh_arrays& m = connectivity;
+  const auto counts = [&](std::size_t v) { return m.vertex_neighbors.size(v) > 0 && !on_border[v]; };
+  std::vector<double> offset(m.number_of_vertices, 0.0);
+  for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+    if(counts(v))
+      offset[v] = normal_offset(m, points, vertex_normals, v);
+  double alike = 0, size = 0;
+  for(std::size_t v = 0; v < m.number_of_vertices; ++v)
+  {
+    if(!counts(v))
+      continue;
+    for(std::size_t j = m.vertex_neighbors.begin(v); j < m.vertex_neighbors.end(v); ++j)
+    {
+      const Index u = m.vertex_neighbors.items[j];
+      if(u <= v || !counts(u))
+        continue;
+      alike += offset[u] * offset[v];
+      size += 0.5 * (offset[u] * offset[u] + offset[v] * offset[v]);
+    }
+  }
+  return size > 0 ? alike / size : 0.0;
 }
 
 // When the segmentation treats a mesh as noisy, and what it does then (smooth_noisy_mesh()).
@@ -148,6 +191,12 @@ struct Noise_settings
   // the benchmark's 190 development models: 0.02 at most on the clean models (curvature is what
   // the pairs keep), 0.03 to 0.10 with normal noise of 0.2 mean edge lengths. +infinity: never.
   double detection = 0.025;
+  // ... unless the offsets of its neighbouring vertices correlate by at least this
+  // (offset_correlation()): curvature at the scale of the edges; 1: the drop alone decides.
+  double curvature_correlation = 0.6;
+  // A mesh rougher than `roughness` whose offsets correlate by less than this is noisy whatever
+  // the drop (mild noise, which the three pairs lower by less than `detection`); -1: never.
+  double noise_correlation = 0.3;
   double roughness = 0.05;            // a noisy mesh is smoothed until its roughness is at most this,
   double smoothing_factor = 2;        // then until it has had this many times as many pairs,
   unsigned maximum_iterations = 30;   // at most this many before the factor
@@ -168,6 +217,10 @@ struct Noise_settings
     };
     if(!(detection >= 0)) // +infinity: never
       fail("the noise detection threshold must be non-negative");
+    if(!(curvature_correlation >= -1 && curvature_correlation <= 1))
+      fail("the noise step's curvature correlation must lie in [-1, 1]");
+    if(!(noise_correlation >= -1 && noise_correlation <= 1))
+      fail("the noise step's noise correlation must lie in [-1, 1]");
     if(!(roughness >= 0) || !std::isfinite(roughness))
       fail("the noise roughness target must be finite and non-negative");
     if(!(smoothing_factor >= 1 && smoothing_factor <= 16))
@@ -185,7 +238,10 @@ struct Noise_settings
 
 // The copy of a noisy mesh that the segmentation works on. A mesh whose roughness is at most
 // `settings.roughness` is smooth enough; otherwise three Taubin pairs tell noise from curvature
-// (noise is what they remove: the roughness falls by more than `settings.detection`). A noisy
+// (noise is what they remove: the roughness falls by more than `settings.detection`), unless the
+// offsets of neighbouring vertices are alike (offset_correlation() at least
+// `settings.curvature_correlation`); a mesh whose offsets are unlike (below
+// `settings.noise_correlation`) is noisy even when the pairs lower its roughness less. A noisy
 // mesh's copy, `smoothed`, then gets pairs until its roughness is at most `settings.roughness`
 // (at most `settings.maximum_iterations`), then `smoothing_factor` - 1 times as many again.
 // Returns the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy.
@@ -207,7 +263,11 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   geometry.points = mesh.points;
   taubin_smoothing(mesh, geometry, probe, on_border, parallel);
   double current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
-  if(!(initial - current > settings.detection))
+  const double correlation = offset_correlation(mesh, mesh.points, mesh.vertex_normals, on_border);
+  const bool noisy = (initial - current > settings.detection &&
+                      (settings.curvature_correlation >= 1 || correlation < settings.curvature_correlation)) ||
+                     correlation < settings.noise_correlation;
+  if(!noisy)
     return 0;
   unsigned done = probe;
   while(done < settings.maximum_iterations && current > settings.roughness)
