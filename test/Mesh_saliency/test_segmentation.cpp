@@ -226,7 +226,7 @@ BOOST_AUTO_TEST_CASE(curvature_at_the_scale_of_the_edges_is_not_noise)
   const std::vector<char> no_border(tube.number_of_vertices, 0);
   msi::Moved_geometry probed;
   probed.points = tube.points;
-  msi::taubin_smoothing(tube, probed, 3, no_border);
+  msi::taubin_smoothing(tube, probed, 3, no_border, false); // the probe's pairs are uniform
   const double before = msi::roughness(tube, tube.points, tube.vertex_normals, no_border);
   const double after = msi::roughness(tube, probed.points, probed.vertex_normals, no_border);
   const double tube_correlation = msi::offset_correlation(tube, tube.points, tube.vertex_normals, no_border);
@@ -263,6 +263,64 @@ BOOST_AUTO_TEST_CASE(curvature_at_the_scale_of_the_edges_is_not_noise)
     BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
     invalid.noise = msi::Noise_settings();
   }
+}
+
+// A tube of slivers (120 edges around, rows 50 times as far apart) with noise of 0.2 mean edge
+// lengths along the normals. Taubin pairs with the uniform umbrella pull each vertex towards its
+// far neighbours, along the surface: on a mesh of slivers, by about the noise's size, which moves
+// the creases a segmentation cuts at. The scale-dependent umbrella keeps to the near neighbours:
+// its vertices move a quarter as far along the surface. Both take noise off the tube, the uniform
+// one more (it averages over the far rows as well).
+BOOST_AUTO_TEST_CASE(the_scale_dependent_umbrella_keeps_vertices_in_place_on_slivers)
+{
+  const double radius = 0.1, length = 2.0;
+  const auto noisy = msi::make_mesh_arrays(to_mesh<Surface_mesh>(with_normal_noise(capsule(radius, length, 120, 8, 4), 0.2, 11)),
+                                           CGAL::parameters::default_values(), "test");
+  const std::vector<char> no_border(noisy.number_of_vertices, 0);
+  // mean distance of the tube's vertices (the caps left out) to the cylinder
+  const auto error = [&](const msi::Array<msi::Vec3>& points) {
+    double sum = 0;
+    std::size_t count = 0;
+    for(const msi::Vec3& p : points)
+      if(p[2] > 0.1 * length && p[2] < 0.9 * length)
+      {
+        sum += std::fabs(std::hypot(p[0], p[1]) - radius);
+        ++count;
+      }
+    return sum / double(count);
+  };
+  double errors[2], drifts[2];
+  for(bool scale_dependent : {false, true})
+  {
+    msi::Moved_geometry moved;
+    moved.points = noisy.points;
+    msi::taubin_smoothing(noisy, moved, 10, no_border, scale_dependent);
+    errors[scale_dependent] = error(moved.points);
+    // mean length of the vertices' moves across their normals
+    double drift = 0;
+    for(std::size_t v = 0; v < noisy.number_of_vertices; ++v)
+    {
+      using msi::operator-;
+      const msi::Vec3 move = moved.points[v] - noisy.points[v];
+      const double along_normal = msi::dot(move, noisy.vertex_normals[v]);
+      drift += std::sqrt((std::max)(0.0, msi::dot(move, move) - along_normal * along_normal));
+    }
+    drifts[scale_dependent] = drift / double(noisy.number_of_vertices);
+  }
+  BOOST_TEST_MESSAGE("tube of slivers, uniform / scale-dependent umbrella: move along the surface " << drifts[0] << " / "
+                     << drifts[1] << ", distance to the cylinder " << errors[0] << " / " << errors[1] << " (noisy "
+                     << error(noisy.points) << ")");
+  BOOST_TEST(drifts[1] < 0.35 * drifts[0]);
+  BOOST_TEST(errors[1] < 0.8 * error(noisy.points));
+  BOOST_TEST(errors[0] < 0.7 * error(noisy.points));
+
+  // a neighbour on the vertex's point has a finite weight: the mean stays near the vertex
+  msi::Array<msi::Vec3> collapsed = noisy.points;
+  const msi::Index v = noisy.vertex_neighbors.items[noisy.vertex_neighbors.begin(5)];
+  collapsed[5] = collapsed[v];
+  const msi::Vec3 mean = msi::scale_dependent_neighbour_mean(noisy, collapsed, 5);
+  BOOST_TEST(std::isfinite(mean[0] + mean[1] + mean[2]));
+  BOOST_TEST(msi::distance(mean, collapsed[5]) < 1e-3 * radius);
 }
 
 // A fuzzy region deeper than maximum_band_depth is cut coarse to fine: with that depth at 4

@@ -89,12 +89,41 @@ inline double normal_offset(const Mesh_arrays& connectivity, const Array<Vec3>& 
   return dot(neighbour_mean(connectivity, points, v) - points[v], vertex_normals[v]);
 }
 
+// The mean of the neighbours of vertex v (which has at least one), each weighted by the inverse
+// of its distance to v: Fujiwara's weights, the scale-dependent umbrella of Desbrun et al. 1999.
+// Where v's edges differ in length (a sliver's long and short sides, a coarse and a fine side),
+// the uniform mean lies towards the far neighbours and drags v along the surface, across the
+// creases it should keep; this one stays with the near ones. A distance is taken as at least
+// 1e-6 of v's longest edge, so that a neighbour on v's point has a finite weight; all neighbours
+// on v's point: v itself.
+inline Vec3 scale_dependent_neighbour_mean(const Mesh_arrays& connectivity, const Array<Vec3>& points, std::size_t v)
+{
+  const Compressed_rows& neighbors = connectivity.vertex_neighbors;
+  double longest = 0;
+  for(std::size_t j = neighbors.begin(v); j < neighbors.end(v); ++j)
+    longest = (std::max)(longest, squared_distance(points[neighbors.items[j]], points[v]));
+  if(!(longest > 0))
+    return points[v];
+  const double shortest = 1e-6 * std::sqrt(longest);
+  Vec3 sum{0, 0, 0};
+  double weights = 0;
+  for(std::size_t j = neighbors.begin(v); j < neighbors.end(v); ++j)
+  {
+    const Vec3& u = points[neighbors.items[j]];
+    const double weight = 1.0 / (std::max)(distance(u, points[v]), shortest);
+    sum = sum + weight * u;
+    weights += weight;
+  }
+  return (1.0 / weights) * sum;
+}
+
 // `iterations` lambda|mu pairs with the umbrella operator (lambda = 0.5, mu = -0.53: the
-// pass band of Taubin 1995), the vertices `on_border` kept; then the normals and areas again.
-// Each step moves every vertex from the points before it, so that the vertices can move on
-// TBB's threads (`parallel`) with the same result.
+// pass band of Taubin 1995), uniform or `scale_dependent` (scale_dependent_neighbour_mean()),
+// the vertices `on_border` kept; then the normals and areas again. Each step moves every vertex
+// from the points before it, so that the vertices can move on TBB's threads (`parallel`) with
+// the same result.
 inline void taubin_smoothing(const Mesh_arrays& connectivity, Moved_geometry& geometry, unsigned iterations,
-                             const std::vector<char>& on_border, bool parallel = false)
+                             const std::vector<char>& on_border, bool scale_dependent, bool parallel = false)
 {
   if(iterations == 0)
     return;
@@ -104,9 +133,16 @@ inline void taubin_smoothing(const Mesh_arrays& connectivity, Moved_geometry& ge
   auto step = [&](double factor) {
     for_each_block(connectivity.number_of_vertices, parallel, [&](std::size_t first, std::size_t last) {
       for(std::size_t v = first; v < last; ++v)
-        moved[v] = connectivity.vertex_neighbors.size(v) == 0 || on_border[v]
-                       ? points[v]
-                       : points[v] + factor * (neighbour_mean(connectivity, points, v) - points[v]);
+      {
+        if(connectivity.vertex_neighbors.size(v) == 0 || on_border[v])
+        {
+          moved[v] = points[v];
+          continue;
+        }
+        const Vec3 mean = scale_dependent ? scale_dependent_neighbour_mean(connectivity, points, v)
+                                          : neighbour_mean(connectivity, points, v);
+        moved[v] = points[v] + factor * (mean - points[v]);
+      }
     });
     points.swap(moved);
   };
@@ -197,6 +233,12 @@ struct Noise_settings
   // A mesh rougher than `roughness` whose offsets correlate by less than this is noisy whatever
   // the drop (mild noise, which the three pairs lower by less than `detection`); -1: never.
   double noise_correlation = 0.3;
+  // A noisy mesh's pairs weight each neighbour by the inverse of its edge's length
+  // (scale_dependent_neighbour_mean()), so that slivers (CAD meshes, a cup's inner wall) do not
+  // drag their vertices across the creases; false: all alike. The probe's three pairs, which
+  // decide whether a mesh is noisy, stay uniform: the thresholds above were measured with them.
+  // (Measured on the benchmark's 190 development models, benchmark/README.md, issue 26.)
+  bool scale_dependent = true;
   double roughness = 0.05;            // a noisy mesh is smoothed until its roughness is at most this,
   double smoothing_factor = 2;        // then until it has had this many times as many pairs,
   unsigned maximum_iterations = 30;   // at most this many before the factor
@@ -247,7 +289,7 @@ struct Noise_settings
 // Returns the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy.
 // The pairs move a copy of the points alone: only a noisy mesh's connectivity is copied.
 // Linear in the mesh's size: each pair and each roughness is one pass, and there are at most
-// smoothing_factor * maximum_iterations + 3 pairs.
+// smoothing_factor * maximum_iterations + 6 pairs.
 inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings& settings, Mesh_arrays& smoothed,
                                   bool parallel = false)
 {
@@ -261,7 +303,7 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   const unsigned probe = 3;
   Moved_geometry geometry;
   geometry.points = mesh.points;
-  taubin_smoothing(mesh, geometry, probe, on_border, parallel);
+  taubin_smoothing(mesh, geometry, probe, on_border, false, parallel);
   double current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
   const double correlation = offset_correlation(mesh, mesh.points, mesh.vertex_normals, on_border);
   const bool noisy = (initial - current > settings.detection &&
@@ -269,15 +311,21 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
                      correlation < settings.noise_correlation;
   if(!noisy)
     return 0;
+  if(settings.scale_dependent) // the probe's pairs were uniform: the copy starts again from the input
+  {
+    geometry.points = mesh.points;
+    taubin_smoothing(mesh, geometry, probe, on_border, true, parallel);
+    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
+  }
   unsigned done = probe;
   while(done < settings.maximum_iterations && current > settings.roughness)
   {
-    taubin_smoothing(mesh, geometry, 1, on_border, parallel);
+    taubin_smoothing(mesh, geometry, 1, on_border, settings.scale_dependent, parallel);
     ++done;
     current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
   }
   const unsigned more = unsigned(std::lround((settings.smoothing_factor - 1) * double(done)));
-  taubin_smoothing(mesh, geometry, more, on_border, parallel);
+  taubin_smoothing(mesh, geometry, more, on_border, settings.scale_dependent, parallel);
 
   // the input's connectivity, and the moved geometry (every member of Mesh_arrays)
   smoothed.number_of_vertices = mesh.number_of_vertices;
