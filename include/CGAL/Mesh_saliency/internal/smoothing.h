@@ -289,7 +289,7 @@ struct Noise_settings
 // Returns the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy.
 // The pairs move a copy of the points alone: only a noisy mesh's connectivity is copied.
 // Linear in the mesh's size: each pair and each roughness is one pass, and there are at most
-// smoothing_factor * maximum_iterations + 6 pairs.
+// 3 + smoothing_factor * max(3, maximum_iterations) pairs.
 inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings& settings, Mesh_arrays& smoothed,
                                   bool parallel = false)
 {
