@@ -85,6 +85,31 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   set_tests_properties(psb_benchmark_perturb_reproducible PROPERTIES FIXTURES_REQUIRED psb_perturb)
 endif()
 
+# `run --perturb` with a remeshing: `segment` on the written OUT/perturbed/1.off gives the run's
+# .seg, byte for byte. The limbed sphere of 1,280 faces, roughened and remeshed: before the
+# perturbed mesh was read back from its OFF text, the run segmented the remeshed mesh as the
+# remeshing left it (its vertices' halfedges elsewhere), and this model came out different.
+if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
+  set(_psb_remesh "${CMAKE_CURRENT_BINARY_DIR}/psb_remesh")
+  file(REMOVE_RECURSE "${_psb_remesh}")
+  file(WRITE "${_psb_remesh}/data/nseg_by_model.txt" "6\n")
+  file(MAKE_DIRECTORY "${_psb_remesh}/data/off" "${_psb_remesh}/data/seg/1")
+  add_test(NAME psb_benchmark_remesh_data
+           COMMAND make_test_model 3 "${_psb_remesh}/data/off/1.off" "${_psb_remesh}/data/seg/1/1_0.seg")
+  add_test(NAME psb_benchmark_remesh_run
+           COMMAND psb_benchmark run --data "${_psb_remesh}/data" --ids 1 --methods saliency
+                   --perturb noise=0.4,remesh=1.1 --seed 1 --out "${_psb_remesh}/out")
+  add_test(NAME psb_benchmark_remesh_segment
+           COMMAND psb_benchmark segment "${_psb_remesh}/out/perturbed/1.off" "${_psb_remesh}/segment.seg")
+  add_test(NAME psb_benchmark_remesh_reproducible
+           COMMAND ${CMAKE_COMMAND} -E compare_files "${_psb_remesh}/out/seg/saliency/1.seg" "${_psb_remesh}/segment.seg")
+  set_tests_properties(psb_benchmark_remesh_data PROPERTIES FIXTURES_SETUP psb_remesh_data)
+  set_tests_properties(psb_benchmark_remesh_run PROPERTIES FIXTURES_REQUIRED psb_remesh_data FIXTURES_SETUP psb_remesh_run
+                       PASS_REGULAR_EXPRESSION "Problems: 0 in 0 of 1 models\\.")
+  set_tests_properties(psb_benchmark_remesh_segment PROPERTIES FIXTURES_REQUIRED psb_remesh_run FIXTURES_SETUP psb_remesh_segment)
+  set_tests_properties(psb_benchmark_remesh_reproducible PROPERTIES FIXTURES_REQUIRED "psb_remesh_run;psb_remesh_segment")
+endif()
+
 # `run` with a time limit: model 1 is small, model 2 a generated sphere with limbs of 327,680
 # faces, far too large for one second. Each model and method runs in a child process of its
 # own; the child of model 2 is stopped, its rows say timeout and the limit, it is counted with

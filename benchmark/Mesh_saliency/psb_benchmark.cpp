@@ -76,8 +76,8 @@ const char* const usage_text =
   "S x the bounding box's diagonal, remesh=F remeshes isotropically to F x the mean edge\n"
   "length, loop=N subdivides N times; the human segmentations are carried to new faces by\n"
   "the closest point on the original surface, and the perturbed meshes are written to\n"
-  "OUT/perturbed/N.off (the .seg files are in their face order). Exit status: 0 done, 1 error,\n"
-  "2 bad command line.\n";
+  "OUT/perturbed/N.off (the .seg files are in their face order, and segment on such a file\n"
+  "gives the run's .seg). Exit status: 0 done, 1 error, 2 bad command line.\n";
 
 struct Usage_error : std::runtime_error
 {

@@ -27,6 +27,7 @@
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/IO/OFF.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -45,6 +46,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -209,6 +211,19 @@ void perturb(const Perturbation& p, int model, Mesh& m, std::vector<std::vector<
   }
   if(!p.changes_faces())
     return;
+  // The remeshing and the subdivision leave each face's halfedge wherever their edits did, and the
+  // segmentation's tie-breaks follow the order of a face's vertices, which OUT/perturbed/N.off
+  // lists from that halfedge. Read the mesh back from its OFF text, so that the methods segment
+  // exactly the mesh of that file and `segment OUT/perturbed/N.off` gives the run's .seg (the same
+  // faces in the same order, the points to the last bit).
+  {
+    std::stringstream off;
+    off.precision(17);
+    Mesh reread;
+    if(!CGAL::IO::write_OFF(off, m) || !CGAL::IO::read_OFF(off, reread) || num_faces(reread) != num_faces(m))
+      throw std::runtime_error("the perturbed model " + std::to_string(model) + " does not read back from OFF");
+    m = std::move(reread);
+  }
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
 #if CGAL_VERSION_NR >= 1060000000
   using Traits = CGAL::AABB_traits_3<Mesh_kernel, Primitive>;
