@@ -144,6 +144,14 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
                    --candidates "defaults;sub_part_fraction=0" --out "${_psb_broken}/folds")
   set_tests_properties(psb_benchmark_folds PROPERTIES
     PASS_REGULAR_EXPRESSION "## Choice per fold\n.*\n\\| 0 +\\| +(defaults|sub_part_fraction=0) .*## Out of fold\n.*\\| saliency +\\| +2 \\|.*\\| people \\(human\\) +\\| +1 \\|.*Problems: 8\\.")
+  # With two seeds of noise, each valid model is a row per seed (4 rows, people 2), and the
+  # problems are counted per candidate and seed (16).
+  add_test(NAME psb_benchmark_folds_seeds
+           COMMAND psb_benchmark folds --data "${_psb_broken}/data" --ids 1-5 --methods saliency,none
+                   --perturb noise=0.1 --seed 1,3 --candidates "defaults;sub_part_fraction=0"
+                   --out "${_psb_broken}/folds_seeds")
+  set_tests_properties(psb_benchmark_folds_seeds PROPERTIES
+    PASS_REGULAR_EXPRESSION "5 models, each perturbed with 2 seeds .*## Out of fold\n.*\\| saliency +\\| +4 \\|.*\\| people \\(human\\) +\\| +2 \\|.*Problems: 16\\.")
 endif()
 
 # The speed programs, once on small meshes.

@@ -59,7 +59,7 @@ const char* const usage_text =
   "  psb_benchmark folds --data DIR [--ids ...] [--methods saliency,saliency-k]\n"
   "                      [--candidates 'SET;SET;...'] [--metric ri] [--jobs N] [--out DIR]\n"
   "                      [--set NAME=VALUE,...] [--timeout SECONDS] [--memory MB]\n"
-  "                      [--perturb STEP,...] [--seed N]\n"
+  "                      [--perturb STEP,...] [--seed N|1-3,...]\n"
   "\n"
   "DIR is the benchmark's data/ folder: off/N.off, seg/N/N_k.seg or seg/Benchmark/N/N_k.seg,\n"
   "nseg_by_model.txt. A method name with -k (run only) gets the number of segments of\n"
@@ -77,7 +77,9 @@ const char* const usage_text =
   "length, loop=N subdivides N times; the human segmentations are carried to new faces by\n"
   "the closest point on the original surface, and the perturbed meshes are written to\n"
   "OUT/perturbed/N.off (the .seg files are in their face order, and segment on such a file\n"
-  "gives the run's .seg). Exit status: 0 done, 1 error, 2 bad command line.\n";
+  "gives the run's .seg). folds takes a list of seeds too: every model is perturbed with each,\n"
+  "and its scores with all of them count in its fold. Exit status: 0 done, 1 error, 2 bad\n"
+  "command line.\n";
 
 struct Usage_error : std::runtime_error
 {
@@ -672,18 +674,36 @@ void write_results_csv(const std::filesystem::path& path, const std::vector<Run_
   });
 }
 
-// --perturb and --seed, for the models run next.
-void set_perturbation(const Arguments& args)
+// --perturb and --seed, for the models run next. With `seed_list` (folds), --seed may list
+// several seeds ("1-3", "1,4"); they are returned in increasing order without repeats, the
+// first one set. Without --perturb: no seed.
+std::vector<std::uint64_t> set_perturbation(const Arguments& args, bool seed_list = false)
 {
   if(!args.has("--perturb"))
   {
     if(args.has("--seed"))
       throw Usage_error("--seed goes with --perturb");
-    return;
+    return {};
   }
+  std::vector<std::uint64_t> seeds;
+  if(seed_list && args.has("--seed"))
+  {
+    try
+    {
+      for(int seed : psb::parse_ids(args.get("--seed", "")))
+        seeds.push_back(std::uint64_t(seed));
+    }
+    catch(const std::invalid_argument&)
+    {
+      throw Usage_error("--seed needs a seed or a list of seeds (1-3,7), not '" + args.get("--seed", "") + "'");
+    }
+  }
+  else
+    seeds.push_back(args.get_count("--seed", 1, 0));
   try
   {
-    psb::perturbation() = psb::parse_perturbation(args.get("--perturb", ""), args.get_count("--seed", 1, 0));
+    psb::perturbation() = psb::parse_perturbation(args.get("--perturb", ""), seeds.front());
+    return seeds;
   }
   catch(const std::invalid_argument& e)
   {
@@ -947,8 +967,20 @@ int folds(const Arguments& args, const std::string& command)
   const std::string base = args.get("--set", "");
   const double timeout = double(args.get_count("--timeout", 600, 0));
   const std::size_t memory_mb = args.get_count("--memory", 0, 0);
-  set_perturbation(args);
+  // Each seed perturbs every model anew: the rows are the models once per seed, and a model's
+  // rows stay in its fold.
+  std::vector<std::uint64_t> seeds = set_perturbation(args, true);
+  const bool several_seeds = seeds.size() > 1;
+  if(seeds.empty())
+    seeds.push_back(0); // no perturbation: one pass
   const std::vector<int> models = selected_models(data, args);
+  std::vector<int> rows;
+  for(std::size_t k = 0; k < seeds.size(); ++k)
+    rows.insert(rows.end(), models.begin(), models.end());
+  auto set_seed = [&](std::size_t k) {
+    if(!psb::perturbation().steps.empty())
+      psb::perturbation().seed = seeds[k];
+  };
   for(const std::string& c : candidates) // reject a bad candidate before any work
   {
     psb::saliency_overrides().clear();
@@ -965,34 +997,49 @@ int folds(const Arguments& args, const std::string& command)
     psb::saliency_overrides().clear();
     psb::parse_saliency_overrides(base);
     psb::parse_saliency_overrides(candidates[c]);
-    std::cerr << "candidate " << c + 1 << "/" << candidates.size() << ": " << label(c) << "\n";
-    const std::filesystem::path dir = out / ("candidate" + std::to_string(c + 1));
-    const std::vector<Model_result> results = for_each_model(
-      models, jobs,
-      [&](int model, Model_result& r) { run_model_isolated(data, model, methods, dir, timeout, memory_mb, r); },
-      [](std::size_t, const std::vector<Model_result>&) {});
-    write_results_csv(dir / "results.csv", methods, results, std::vector<char>(results.size(), 1));
-    scores[c].assign(methods.size(), std::vector<std::optional<psb::Scores>>(models.size()));
-    for(std::size_t i = 0; i < models.size(); ++i)
+    scores[c].assign(methods.size(), std::vector<std::optional<psb::Scores>>(rows.size()));
+    for(std::size_t k = 0; k < seeds.size(); ++k)
     {
-      for(std::size_t m = 0; m < methods.size(); ++m)
-        if(i < results.size() && m < results[i].methods.size() && results[i].methods[m].ok)
-          scores[c][m][i] = results[i].methods[m].scores;
-      for(const std::string& p : results[i].problems)
-        problems.push_back(label(c) + ", model " + std::to_string(models[i]) + ": " + p);
+      set_seed(k);
+      const std::string seed_name = several_seeds ? "seed" + std::to_string(seeds[k]) : std::string();
+      std::cerr << "candidate " << c + 1 << "/" << candidates.size() << ": " << label(c)
+                << (several_seeds ? ", " + seed_name : std::string()) << "\n";
+      std::filesystem::path dir = out / ("candidate" + std::to_string(c + 1));
+      if(several_seeds)
+        dir /= seed_name;
+      const std::vector<Model_result> results = for_each_model(
+        models, jobs,
+        [&](int model, Model_result& r) { run_model_isolated(data, model, methods, dir, timeout, memory_mb, r); },
+        [](std::size_t, const std::vector<Model_result>&) {});
+      write_results_csv(dir / "results.csv", methods, results, std::vector<char>(results.size(), 1));
+      for(std::size_t i = 0; i < models.size(); ++i)
+      {
+        for(std::size_t m = 0; m < methods.size(); ++m)
+          if(i < results.size() && m < results[i].methods.size() && results[i].methods[m].ok)
+            scores[c][m][k * models.size() + i] = results[i].methods[m].scores;
+        for(const std::string& p : results[i].problems)
+          problems.push_back(label(c) + (several_seeds ? ", " + seed_name : std::string()) + ", model " +
+                             std::to_string(models[i]) + ": " + p);
+      }
     }
   }
   std::cerr << "human segmentations against each other\n";
-  const std::vector<Model_result> humans = human_results(data, models, jobs);
-  const psb::Fold_selection selection = psb::select_by_folds(models, scores, metric);
+  std::vector<Model_result> humans;
+  for(std::size_t k = 0; k < seeds.size(); ++k)
+  {
+    set_seed(k);
+    const std::vector<Model_result> h = human_results(data, models, jobs);
+    humans.insert(humans.end(), h.begin(), h.end());
+  }
+  const psb::Fold_selection selection = psb::select_by_folds(rows, scores, metric);
   const double wall = psb::wall_seconds() - wall0;
 
   psb::Score_mean human_overall;
   std::map<std::string, psb::Score_mean> human_by_category;
   std::vector<std::string> categories;
-  for(std::size_t i = 0; i < models.size(); ++i)
+  for(std::size_t i = 0; i < rows.size(); ++i)
   {
-    const std::string c = psb::category_of(models[i]);
+    const std::string c = psb::category_of(rows[i]);
     if(std::find(categories.begin(), categories.end(), c) == categories.end())
       categories.push_back(c);
     if(humans[i].ok)
@@ -1004,7 +1051,8 @@ int folds(const Arguments& args, const std::string& command)
 
   std::ostringstream report;
   report << "# Cross-validation over five folds\n\nCommand: `" << command << "`\n\n" << models.size()
-         << " models, " << candidates.size() << " candidate(s), " << jobs << " job(s), " << psb::format(wall, 1)
+         << " models, " << (several_seeds ? "each perturbed with " + std::to_string(seeds.size()) + " seeds (a row per model and seed), " : std::string())
+         << candidates.size() << " candidate(s), " << jobs << " job(s), " << psb::format(wall, 1)
          << " s wall. Fold j: (id - 1) % 20 is 2j or 2j + 1 (mod 5 on a full download). For each fold, the\n"
          << "candidate with the least mean " << psb::metric_header(metric)
          << " over the listed methods on the other four folds is scored on the fold.\n\n"
@@ -1048,10 +1096,10 @@ int folds(const Arguments& args, const std::string& command)
         header.push_back(m.name + metric_name);
     header.push_back("categories better / worse");
     psb::Table pairs(header);
-    const psb::Fold_selection first = psb::select_by_folds(models, psb::candidates_among(scores, {0}), metric);
+    const psb::Fold_selection first = psb::select_by_folds(rows, psb::candidates_among(scores, {0}), metric);
     for(std::size_t c = 1; c < candidates.size(); ++c)
     {
-      const psb::Fold_selection pair = psb::select_by_folds(models, psb::candidates_among(scores, {0, c}), metric);
+      const psb::Fold_selection pair = psb::select_by_folds(rows, psb::candidates_among(scores, {0, c}), metric);
       std::vector<std::string> row = {label(c), std::to_string(std::count(pair.chosen.begin(), pair.chosen.end(), 1u))};
       for(std::size_t m = 0; m < methods.size(); ++m)
       {
