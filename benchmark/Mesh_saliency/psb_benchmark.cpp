@@ -686,7 +686,7 @@ std::vector<std::uint64_t> set_perturbation(const Arguments& args, bool seed_lis
     return {};
   }
   std::vector<std::uint64_t> seeds;
-  if(seed_list && args.has("--seed"))
+  if(seed_list && args.get("--seed", "").find_first_of(",-") != std::string::npos)
   {
     try
     {
