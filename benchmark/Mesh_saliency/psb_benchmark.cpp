@@ -384,10 +384,8 @@ void run_model(const psb::Dataset& data, int model, const std::vector<Run_method
   }
   r.load_problems = r.problems.size();
   if(!psb::perturbation().steps.empty())
-    psb::write_file_atomically(out / "perturbed" / (std::to_string(model) + ".off"), [&](std::ostream& o) {
-      o.precision(17);
-      CGAL::IO::write_OFF(o, *l.mesh);
-    });
+    psb::write_file_atomically(out / "perturbed" / (std::to_string(model) + ".off"),
+                               [&](std::ostream& o) { psb::write_perturbed_off(o, *l.mesh); });
   r.ok = true;
   for(std::size_t i = 0; i < methods.size(); ++i)
   {
@@ -978,7 +976,7 @@ int folds(const Arguments& args, const std::string& command)
   for(std::size_t k = 0; k < seeds.size(); ++k)
     rows.insert(rows.end(), models.begin(), models.end());
   auto set_seed = [&](std::size_t k) {
-    if(!psb::perturbation().steps.empty())
+    if(several_seeds)
       psb::perturbation().seed = seeds[k];
   };
   for(const std::string& c : candidates) // reject a bad candidate before any work

@@ -169,6 +169,15 @@ private:
 
 } // namespace internal
 
+// A perturbed mesh as OUT/perturbed/N.off holds it: every coordinate to the last bit (17
+// digits), so that the mesh read back is the mesh that was segmented.
+template <class Mesh>
+bool write_perturbed_off(std::ostream& out, const Mesh& m)
+{
+  out.precision(17);
+  return bool(CGAL::IO::write_OFF(out, m));
+}
+
 // Applies `p` to `m` (a model of the benchmark, `model` its number); `labels[k][f]` is the k-th
 // human segmentation's id of the face of index f, carried to the new faces when they change.
 template <class Mesh>
@@ -218,9 +227,8 @@ void perturb(const Perturbation& p, int model, Mesh& m, std::vector<std::vector<
   // faces in the same order, the points to the last bit).
   {
     std::stringstream off;
-    off.precision(17);
     Mesh reread;
-    if(!CGAL::IO::write_OFF(off, m) || !CGAL::IO::read_OFF(off, reread) || num_faces(reread) != num_faces(m))
+    if(!write_perturbed_off(off, m) || !CGAL::IO::read_OFF(off, reread) || num_faces(reread) != num_faces(m))
       throw std::runtime_error("the perturbed model " + std::to_string(model) + " does not read back from OFF");
     m = std::move(reread);
   }
