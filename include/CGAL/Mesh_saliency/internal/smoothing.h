@@ -247,8 +247,8 @@ struct Noise_settings
   double crease_magnitude = 10;
   // ... except that the factor d becomes d + (1 - d) s^p, with s the shortness of the boundary's
   // smaller side for its whole perimeter and p this (Segment_table::set_crease_magnitude()); 0: d.
-  // (p = 2 since stop 40: chosen by every fold over 3 (stop 34's value), 1.5 and 1, at noise of
-  // 0.2 and 0.4 edge lengths with three seeds each; benchmark/README.md, issue 26.)
+  // (Measured with three seeds of noise: p = 2 chosen over 3 by every fold at 0.1, 0.2 and 0.4
+  // edge lengths, 1.5 as good, 1 worse; benchmark/README.md, issue 26, stop 40.)
   double shortness_relief = 2;
   // On a noisy mesh, Segmentation_settings::remainder_crease_ratio is this instead: a part of the
   // main loop must pass the merging's own crease test against the remainder, or be short.
