@@ -57,6 +57,7 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "noise_curvature_correlation") s.noise.curvature_correlation = value;
     else if(name == "noise_correlation") s.noise.noise_correlation = value;
     else if(name == "noise_scale_dependent") s.noise.scale_dependent = value != 0;
+    else if(name == "noise_sampling_ratio") s.noise.sampling_ratio = value;
     else if(name == "noise_roughness") s.noise.roughness = value;
     else if(name == "noise_smoothing_factor") s.noise.smoothing_factor = value;
     else if(name == "noise_smoothing_iterations") s.noise.maximum_iterations = unsigned(value);

@@ -323,6 +323,54 @@ BOOST_AUTO_TEST_CASE(the_scale_dependent_umbrella_keeps_vertices_in_place_on_sli
   BOOST_TEST(msi::distance(mean, collapsed[5]) < 1e-3 * radius);
 }
 
+// The same tube of slivers with mild noise, 0.05 mean edge lengths: 0.13 of the sampling's
+// length, since the body's long sides are 100 times the short ones and the mean edge length is
+// 2.6 times the side of the equilateral triangle of the mean face area. Its roughness for the
+// mean edge length is below the noise step's first test; for 1.2 times the sampling's length
+// (Noise_settings::sampling_ratio) it is above, and the noise is found. The clean tube is not
+// noisy at either scale.
+BOOST_AUTO_TEST_CASE(noise_on_slivers_is_found_at_the_sampling_scale)
+{
+  const Shape tube = capsule(0.1, 2.0, 120, 8, 4);
+  const auto clean = msi::make_mesh_arrays(to_mesh<Surface_mesh>(tube), CGAL::parameters::default_values(), "test");
+  const auto noisy = msi::make_mesh_arrays(to_mesh<Surface_mesh>(with_normal_noise(tube, 0.05, 11)),
+                                           CGAL::parameters::default_values(), "test");
+  double edge_sum = 0;
+  for(const auto& t : tube.triangles)
+    for(int j = 0; j < 3; ++j) edge_sum += msi::distance(noisy.points[t[j]], noisy.points[t[(j + 1) % 3]]);
+  const double mean_edge = edge_sum / double(3 * tube.triangles.size());
+  const double sampling = msi::sampling_length(2 * noisy.total_area, noisy.number_of_faces);
+  BOOST_TEST(mean_edge > 2.5 * sampling);
+  // equilateral triangles: the sampling's length is their side
+  BOOST_TEST(msi::sampling_length(2 * 3 * std::sqrt(3.0) / 4, 3) == 1.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(msi::sampling_length(0, 0) == 0.0);
+
+  const std::vector<char> no_border(noisy.number_of_vertices, 0);
+  const double for_edges = msi::roughness(noisy, noisy.points, noisy.vertex_normals, no_border);
+  msi::Noise_settings noise, edge_scale;
+  edge_scale.sampling_ratio = std::numeric_limits<double>::infinity();
+  const double for_sampling = msi::roughness(noisy, noisy.points, noisy.vertex_normals, no_border, noise.sampling_ratio);
+  BOOST_TEST_MESSAGE("noisy tube of slivers: roughness " << for_edges << " for the mean edge, " << for_sampling
+                     << " for " << noise.sampling_ratio << " times the sampling's length");
+  BOOST_TEST(for_sampling == for_edges * mean_edge / (noise.sampling_ratio * sampling), boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(for_edges < noise.roughness);
+  BOOST_TEST(for_sampling > noise.roughness);
+  msi::Mesh_arrays smoothed;
+  BOOST_TEST(msi::smooth_noisy_mesh(noisy, edge_scale, smoothed) == 0u);
+  BOOST_TEST(msi::smooth_noisy_mesh(noisy, noise, smoothed) > 0u);
+  BOOST_TEST(msi::smooth_noisy_mesh(clean, noise, smoothed) == 0u);
+  BOOST_TEST(msi::smooth_noisy_mesh(clean, edge_scale, smoothed) == 0u);
+  for(double ratio : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
+  {
+    msi::Segmentation_settings invalid;
+    invalid.noise.sampling_ratio = ratio;
+    BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+  }
+  msi::Segmentation_settings edge_only;
+  edge_only.noise = edge_scale;
+  BOOST_CHECK_NO_THROW(edge_only.check("test"));
+}
+
 // A fuzzy region deeper than maximum_band_depth is cut coarse to fine: with that depth at 4
 // rings, on a mesh whose region is about 18 rings deep, the limbs are still cut at their creases.
 BOOST_AUTO_TEST_CASE(a_deep_fuzzy_region_is_cut_coarse_to_fine)

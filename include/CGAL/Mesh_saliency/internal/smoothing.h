@@ -154,26 +154,49 @@ inline void taubin_smoothing(const Mesh_arrays& connectivity, Moved_geometry& ge
   update_geometry(connectivity, geometry, parallel);
 }
 
+// How finely `faces` faces of total area `twice_area` / 2 sample a surface: the side of the
+// equilateral triangle of their mean area. Near the mean edge length on well-shaped triangles
+// (which is 1 to 1.19 times it on the benchmark's 190 development models, the bearings left
+// out), and far shorter on slivers, whose long sides overstate it: the mean edge is 1.67 to 2.73
+// times it on five of the ten bearings (CAD exports, long sides up to 70 times the short ones).
+inline double sampling_length(double twice_area, std::size_t faces)
+{
+  return faces == 0 ? 0.0 : std::sqrt(2 * twice_area / (std::sqrt(3.0) * double(faces)));
+}
+
 // How rough the surface is at the scale of its edges: the median, over the vertices not on a
 // border, of the umbrella vector's component along the vertex normal, relative to the mean edge
 // length. The benchmark's 190 development models: 0 to 0.123 clean, 0.063 to 0.176 with normal
 // noise of 0.2 mean edge lengths (so the roughness alone does not tell noise from curvature).
+// With a finite `sampling_ratio` r, relative to r times the sampling's length instead where
+// that is shorter (sampling_length(): slivers).
 // `points` and `vertex_normals` are those of `connectivity` or of a Moved_geometry over it.
 inline double roughness(const Mesh_arrays& connectivity, const Array<Vec3>& points, const Array<Vec3>& vertex_normals,
-                        const std::vector<char>& on_border)
+                        const std::vector<char>& on_border,
+                        double sampling_ratio = std::numeric_limits<double>::infinity())
 {
   const Mesh_arrays& m = connectivity;
-  double edge_sum = 0;
+  double edge_sum = 0, twice_area = 0;
   std::size_t edges = 0;
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
+  {
+    const auto& fv = m.face_vertices[f];
     for(int j = 0; j < 3; ++j)
     {
-      edge_sum += distance(points[m.face_vertices[f][j]], points[m.face_vertices[f][(j + 1) % 3]]);
+      edge_sum += distance(points[fv[j]], points[fv[(j + 1) % 3]]);
       ++edges;
     }
+    if(sampling_ratio < std::numeric_limits<double>::infinity())
+    {
+      const Vec3 normal = cross(points[fv[1]] - points[fv[0]], points[fv[2]] - points[fv[0]]);
+      twice_area += std::sqrt(dot(normal, normal));
+    }
+  }
   if(edges == 0 || !(edge_sum > 0))
     return 0;
-  const double mean_edge = edge_sum / double(edges);
+  double mean_edge = edge_sum / double(edges);
+  if(sampling_ratio < std::numeric_limits<double>::infinity())
+    mean_edge = (std::min)(mean_edge, sampling_ratio * sampling_length(twice_area, m.number_of_faces));
   std::vector<double> offsets;
   offsets.reserve(m.number_of_vertices);
   for(std::size_t v = 0; v < m.number_of_vertices; ++v)
@@ -239,6 +262,19 @@ struct Noise_settings
   // decide whether a mesh is noisy, stay uniform: the thresholds above were measured with them.
   // (Measured on the benchmark's 190 development models, benchmark/README.md, issue 26.)
   bool scale_dependent = true;
+  // The roughness is taken relative to this many times the sampling's length (the side of the
+  // equilateral triangle of the mean face area, sampling_length()) where that is shorter than the
+  // mean edge length; +infinity: the mean edge length. Triangles' shapes alone make the mean edge
+  // up to 1.19 times the sampling's length on the benchmark's development models, which this
+  // leaves as they are; on a mesh of slivers (CAD exports) noise small against the long sides is
+  // large against the short ones: a bearing of the benchmark with noise of 0.002 bounding-box
+  // diagonals, 0.05 of its mean edge length, has a roughness of 0.031 for the mean edge, and came
+  // back in 16 strips when it was not found noisy. Both the tests and the smoothing's target use
+  // it. (Measured with three seeds of noise at 0.1, 0.2 and 0.4 edge lengths and 0.002 diagonals:
+  // benchmark/README.md, issue 26, stop 41. A ratio of 1 moves the smoothing's target of
+  // well-shaped meshes too: 115 of 570 results changed at 0.2 edge lengths, 1 - RI 0.1191 ->
+  // 0.1203 without a target.)
+  double sampling_ratio = 1.2;
   double roughness = 0.05;            // a noisy mesh is smoothed until its roughness is at most this,
   double smoothing_factor = 2;        // then until it has had this many times as many pairs,
   unsigned maximum_iterations = 30;   // at most this many before the factor
@@ -269,6 +305,8 @@ struct Noise_settings
       fail("the noise roughness target must be finite and non-negative");
     if(!(smoothing_factor >= 1 && smoothing_factor <= 16))
       fail("the noise smoothing factor must lie in [1, 16]");
+    if(!(sampling_ratio > 0)) // +infinity: the mean edge length
+      fail("the noise sampling ratio must be positive");
     if(maximum_iterations > 1000)
       fail("the noise smoothing iterations must be at most 1000");
     if(!(crease_magnitude >= 0) || !std::isfinite(crease_magnitude))
@@ -281,17 +319,18 @@ struct Noise_settings
 };
 
 // The copy of a noisy mesh that the segmentation works on. A mesh whose roughness is at most
-// `settings.roughness` is smooth enough; otherwise three Taubin pairs tell noise from curvature
-// (noise is what they remove: the roughness falls by more than `settings.detection`), unless the
-// offsets of neighbouring vertices are alike (offset_correlation() at least
+// `settings.roughness` is smooth enough (every roughness here at the scale of
+// `settings.sampling_ratio`); otherwise three Taubin pairs tell noise from curvature (noise is
+// what they remove: the roughness falls by more than `settings.detection`), unless the offsets of
+// neighbouring vertices are alike (offset_correlation() at least
 // `settings.curvature_correlation`); a mesh whose offsets are unlike (below
 // `settings.noise_correlation`) is noisy even when the pairs lower its roughness less. A noisy
-// mesh's copy, `smoothed`, then gets pairs until its roughness is at most `settings.roughness`
-// (at most `settings.maximum_iterations`), then `smoothing_factor` - 1 times as many again.
-// Returns the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy.
-// The pairs move a copy of the points alone: only a noisy mesh's connectivity is copied.
-// Linear in the mesh's size: each pair and each roughness is one pass, and there are at most
-// 3 + smoothing_factor * max(3, maximum_iterations) pairs.
+// mesh's copy, `smoothed`, then gets pairs until its roughness is at most `settings.roughness` (at
+// most `settings.maximum_iterations`), then `smoothing_factor` - 1 times as many again. Returns
+// the number of pairs, 0 (and `smoothed` left empty) for a mesh that is not noisy. The pairs move
+// a copy of the points alone: only a noisy mesh's connectivity is copied. Linear in the mesh's
+// size: each pair and each roughness is one pass, and there are at most 3 + smoothing_factor *
+// max(3, maximum_iterations) pairs.
 inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings& settings, Mesh_arrays& smoothed,
                                   bool parallel = false)
 {
@@ -299,14 +338,14 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   if(!std::isfinite(settings.detection) || mesh.number_of_faces == 0)
     return 0;
   const std::vector<char> on_border = border_vertices(mesh);
-  const double initial = roughness(mesh, mesh.points, mesh.vertex_normals, on_border);
+  const double initial = roughness(mesh, mesh.points, mesh.vertex_normals, on_border, settings.sampling_ratio);
   if(!(initial > settings.roughness))
     return 0;
   const unsigned probe = 3;
   Moved_geometry geometry;
   geometry.points = mesh.points;
   taubin_smoothing(mesh, geometry, probe, on_border, false, parallel);
-  double current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
+  double current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border, settings.sampling_ratio);
   const double correlation = offset_correlation(mesh, mesh.points, mesh.vertex_normals, on_border);
   const bool noisy = (initial - current > settings.detection &&
                       (settings.curvature_correlation >= 1 || correlation < settings.curvature_correlation)) ||
@@ -317,14 +356,14 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   {
     geometry.points = mesh.points;
     taubin_smoothing(mesh, geometry, probe, on_border, true, parallel);
-    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
+    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border, settings.sampling_ratio);
   }
   unsigned done = probe;
   while(done < settings.maximum_iterations && current > settings.roughness)
   {
     taubin_smoothing(mesh, geometry, 1, on_border, settings.scale_dependent, parallel);
     ++done;
-    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border);
+    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border, settings.sampling_ratio);
   }
   const unsigned more = unsigned(std::lround((settings.smoothing_factor - 1) * double(done)));
   taubin_smoothing(mesh, geometry, more, on_border, settings.scale_dependent, parallel);
