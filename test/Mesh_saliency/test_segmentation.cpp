@@ -355,6 +355,12 @@ BOOST_AUTO_TEST_CASE(noise_on_slivers_is_found_at_the_sampling_scale)
   BOOST_TEST(for_sampling == for_edges * mean_edge / (noise.sampling_ratio * sampling), boost::test_tools::tolerance(1e-9));
   BOOST_TEST(for_edges < noise.roughness);
   BOOST_TEST(for_sampling > noise.roughness);
+  // a surface of no area (every point on a line) keeps the mean edge's scale
+  msi::Array<msi::Vec3> on_a_line = noisy.points;
+  for(std::size_t v = 0; v < on_a_line.size(); ++v)
+    on_a_line[v] = msi::Vec3{noisy.points[v][2], 0, 0};
+  BOOST_TEST(msi::roughness(noisy, on_a_line, noisy.vertex_normals, no_border, noise.sampling_ratio) ==
+             msi::roughness(noisy, on_a_line, noisy.vertex_normals, no_border));
   msi::Mesh_arrays smoothed;
   BOOST_TEST(msi::smooth_noisy_mesh(noisy, edge_scale, smoothed) == 0u);
   BOOST_TEST(msi::smooth_noisy_mesh(noisy, noise, smoothed) > 0u);

@@ -195,7 +195,7 @@ inline double roughness(const Mesh_arrays& connectivity, const Array<Vec3>& poin
   if(edges == 0 || !(edge_sum > 0))
     return 0;
   double mean_edge = edge_sum / double(edges);
-  if(sampling_ratio < std::numeric_limits<double>::infinity())
+  if(sampling_ratio < std::numeric_limits<double>::infinity() && twice_area > 0) // no area: no sampling to measure
     mean_edge = (std::min)(mean_edge, sampling_ratio * sampling_length(twice_area, m.number_of_faces));
   std::vector<double> offsets;
   offsets.reserve(m.number_of_vertices);
