@@ -349,18 +349,18 @@ BOOST_AUTO_TEST_CASE(noise_on_slivers_is_found_at_the_sampling_scale)
   const double for_edges = msi::roughness(noisy, noisy.points, noisy.vertex_normals, no_border);
   msi::Noise_settings noise, edge_scale;
   edge_scale.sampling_ratio = std::numeric_limits<double>::infinity();
-  const double for_sampling = msi::roughness(noisy, noisy.points, noisy.vertex_normals, no_border, noise.sampling_ratio);
+  const double cap = msi::sampling_cap(noise, noisy.face_areas);
+  BOOST_TEST(cap == noise.sampling_ratio * sampling, boost::test_tools::tolerance(1e-12));
+  const double for_sampling = msi::roughness(noisy, noisy.points, noisy.vertex_normals, no_border, cap);
   BOOST_TEST_MESSAGE("noisy tube of slivers: roughness " << for_edges << " for the mean edge, " << for_sampling
                      << " for " << noise.sampling_ratio << " times the sampling's length");
   BOOST_TEST(for_sampling == for_edges * mean_edge / (noise.sampling_ratio * sampling), boost::test_tools::tolerance(1e-9));
   BOOST_TEST(for_edges < noise.roughness);
   BOOST_TEST(for_sampling > noise.roughness);
-  // a surface of no area (every point on a line) keeps the mean edge's scale
-  msi::Array<msi::Vec3> on_a_line = noisy.points;
-  for(std::size_t v = 0; v < on_a_line.size(); ++v)
-    on_a_line[v] = msi::Vec3{noisy.points[v][2], 0, 0};
-  BOOST_TEST(msi::roughness(noisy, on_a_line, noisy.vertex_normals, no_border, noise.sampling_ratio) ==
-             msi::roughness(noisy, on_a_line, noisy.vertex_normals, no_border));
+  // faces of no area sample nothing: the mean edge's scale
+  BOOST_TEST(msi::sampling_cap(noise, msi::Array<double>(noisy.number_of_faces, 0.0)) ==
+             std::numeric_limits<double>::infinity());
+  BOOST_TEST(msi::sampling_cap(edge_scale, noisy.face_areas) == std::numeric_limits<double>::infinity());
   msi::Mesh_arrays smoothed;
   BOOST_TEST(msi::smooth_noisy_mesh(noisy, edge_scale, smoothed) == 0u);
   BOOST_TEST(msi::smooth_noisy_mesh(noisy, noise, smoothed) > 0u);

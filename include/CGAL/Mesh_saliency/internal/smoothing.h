@@ -168,35 +168,24 @@ inline double sampling_length(double twice_area, std::size_t faces)
 // border, of the umbrella vector's component along the vertex normal, relative to the mean edge
 // length. The benchmark's 190 development models: 0 to 0.123 clean, 0.063 to 0.176 with normal
 // noise of 0.2 mean edge lengths (so the roughness alone does not tell noise from curvature).
-// With a finite `sampling_ratio` r, relative to r times the sampling's length instead where
-// that is shorter (sampling_length(): slivers).
+// Relative to `length_cap` instead where that is shorter (sampling_cap(): slivers).
 // `points` and `vertex_normals` are those of `connectivity` or of a Moved_geometry over it.
 inline double roughness(const Mesh_arrays& connectivity, const Array<Vec3>& points, const Array<Vec3>& vertex_normals,
                         const std::vector<char>& on_border,
-                        double sampling_ratio = std::numeric_limits<double>::infinity())
+                        double length_cap = std::numeric_limits<double>::infinity())
 {
   const Mesh_arrays& m = connectivity;
-  double edge_sum = 0, twice_area = 0;
+  double edge_sum = 0;
   std::size_t edges = 0;
   for(std::size_t f = 0; f < m.number_of_faces; ++f)
-  {
-    const auto& fv = m.face_vertices[f];
     for(int j = 0; j < 3; ++j)
     {
-      edge_sum += distance(points[fv[j]], points[fv[(j + 1) % 3]]);
+      edge_sum += distance(points[m.face_vertices[f][j]], points[m.face_vertices[f][(j + 1) % 3]]);
       ++edges;
     }
-    if(sampling_ratio < std::numeric_limits<double>::infinity())
-    {
-      const Vec3 normal = cross(points[fv[1]] - points[fv[0]], points[fv[2]] - points[fv[0]]);
-      twice_area += std::sqrt(dot(normal, normal));
-    }
-  }
   if(edges == 0 || !(edge_sum > 0))
     return 0;
-  double mean_edge = edge_sum / double(edges);
-  if(sampling_ratio < std::numeric_limits<double>::infinity() && twice_area > 0) // no area: no sampling to measure
-    mean_edge = (std::min)(mean_edge, sampling_ratio * sampling_length(twice_area, m.number_of_faces));
+  const double mean_edge = (std::min)(edge_sum / double(edges), length_cap);
   std::vector<double> offsets;
   offsets.reserve(m.number_of_vertices);
   for(std::size_t v = 0; v < m.number_of_vertices; ++v)
@@ -318,9 +307,21 @@ struct Noise_settings
   }
 };
 
+// The longest length a roughness of the noise step is measured in (roughness()):
+// `settings.sampling_ratio` times the sampling's length of faces of these areas; +infinity for
+// faces of no area, which sample nothing.
+inline double sampling_cap(const Noise_settings& settings, const Array<double>& face_areas)
+{
+  double area = 0;
+  for(double a : face_areas)
+    area += a;
+  return area > 0 ? settings.sampling_ratio * sampling_length(2 * area, face_areas.size())
+                  : std::numeric_limits<double>::infinity();
+}
+
 // The copy of a noisy mesh that the segmentation works on. A mesh whose roughness is at most
-// `settings.roughness` is smooth enough (every roughness here at the scale of
-// `settings.sampling_ratio`); otherwise three Taubin pairs tell noise from curvature (noise is
+// `settings.roughness` is smooth enough (every roughness here at most at the scale of
+// sampling_cap()); otherwise three Taubin pairs tell noise from curvature (noise is
 // what they remove: the roughness falls by more than `settings.detection`), unless the offsets of
 // neighbouring vertices are alike (offset_correlation() at least
 // `settings.curvature_correlation`); a mesh whose offsets are unlike (below
@@ -338,14 +339,18 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   if(!std::isfinite(settings.detection) || mesh.number_of_faces == 0)
     return 0;
   const std::vector<char> on_border = border_vertices(mesh);
-  const double initial = roughness(mesh, mesh.points, mesh.vertex_normals, on_border, settings.sampling_ratio);
+  const double initial =
+      roughness(mesh, mesh.points, mesh.vertex_normals, on_border, sampling_cap(settings, mesh.face_areas));
   if(!(initial > settings.roughness))
     return 0;
   const unsigned probe = 3;
   Moved_geometry geometry;
   geometry.points = mesh.points;
   taubin_smoothing(mesh, geometry, probe, on_border, false, parallel);
-  double current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border, settings.sampling_ratio);
+  const auto moved_roughness = [&] {
+    return roughness(mesh, geometry.points, geometry.vertex_normals, on_border, sampling_cap(settings, geometry.face_areas));
+  };
+  double current = moved_roughness();
   const double correlation = offset_correlation(mesh, mesh.points, mesh.vertex_normals, on_border);
   const bool noisy = (initial - current > settings.detection &&
                       (settings.curvature_correlation >= 1 || correlation < settings.curvature_correlation)) ||
@@ -356,14 +361,14 @@ inline unsigned smooth_noisy_mesh(const Mesh_arrays& mesh, const Noise_settings&
   {
     geometry.points = mesh.points;
     taubin_smoothing(mesh, geometry, probe, on_border, true, parallel);
-    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border, settings.sampling_ratio);
+    current = moved_roughness();
   }
   unsigned done = probe;
   while(done < settings.maximum_iterations && current > settings.roughness)
   {
     taubin_smoothing(mesh, geometry, 1, on_border, settings.scale_dependent, parallel);
     ++done;
-    current = roughness(mesh, geometry.points, geometry.vertex_normals, on_border, settings.sampling_ratio);
+    current = moved_roughness();
   }
   const unsigned more = unsigned(std::lround((settings.smoothing_factor - 1) * double(done)));
   taubin_smoothing(mesh, geometry, more, on_border, settings.scale_dependent, parallel);
