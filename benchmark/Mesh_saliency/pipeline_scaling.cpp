@@ -5,7 +5,7 @@
 // (least-squares slope of log time against log faces), with CGAL's compute_vertex_normals()
 // on the same mesh in the same run as the baseline ("ratio" = total time / normals time).
 //   pipeline_scaling [--levels A-B] [--mesh-types surface_mesh,polyhedron[,polyhedron_with_ids]]
-//                    [--mesh FILE.off --subdivisions S|A-B]
+//                    [--mesh FILE.off --subdivisions S|A-B] [--parallel]
 // Default: the limbed sphere of vertex_saliency_speed at levels 6-9 (81,920 to 5,242,880
 // faces), both mesh types; the known part of each triangle is the reference of the metrics.
 // With --mesh: FILE Loop-subdivided A..B times (S alone: 0..S); the reference is then the two
@@ -16,7 +16,11 @@
 // not blocks from malloc() itself. polyhedron_with_ids (not in the default) is the
 // Polyhedron_3 whose items carry ids, so that no dynamic index maps are needed.
 // Each (mesh type, size) runs in a child process of its own (this program again, with the
-// hidden option --one TYPE SIZE), so that its peak RSS is its own.
+// hidden option --one TYPE SIZE), so that its peak RSS is its own. With --parallel, each size
+// runs a second time with the pipeline's parallel steps on TBB's threads (what a parallel
+// ConcurrencyTag does: the copy, the saliency, the features, the noise step and the sub-parts),
+// and a table gives its wall time per phase, the speed-up, and whether the segment ids are the
+// sequential run's (the program fails if not).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -39,6 +43,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -49,6 +54,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -281,6 +287,7 @@ struct Source
 {
   std::string file; // empty: the limbed sphere
   int first = 6, last = 9; // levels, or numbers of subdivisions
+  bool parallel = false;   // the child: the pipeline's parallel steps on TBB's threads
 };
 
 // Reads into a Surface_mesh, then copies into the other mesh types: the Surface_mesh reader is
@@ -350,17 +357,20 @@ int run_one(const Source& source, int size)
 
   // The pipeline of segmentation_via_saliency_values(), phase by phase, then the metrics.
   Phase_recorder phases;
-  const msi::Segmentation_settings settings = psb::saliency_method_settings(0);
+  msi::Segmentation_settings settings = psb::saliency_method_settings(0);
+  settings.parallel = source.parallel; // as a parallel ConcurrencyTag sets it
   msi::Mesh_arrays arrays;
   std::vector<double> saliency;
   std::vector<std::size_t> ids;
   psb::Phase_timings segmentation_phases;
   std::size_t segments = 0;
   ms::Segmentation_comparison quality;
-  phases.measure("copy", [&] { arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "copy"); });
+  phases.measure("copy", [&] {
+    arrays = msi::make_mesh_arrays(mesh, CGAL::parameters::default_values(), "copy", source.parallel);
+  });
   phases.measure("saliency", [&] {
     msi::Vertex_factors factors;
-    saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors);
+    saliency = msi::compute_vertex_saliency(arrays, settings.saliency, factors, source.parallel);
   });
   phases.measure("segmentation", [&] {
     segments = psb::segment_saliency_values(arrays, saliency, settings, ids, segmentation_phases);
@@ -392,6 +402,10 @@ int run_one(const Source& source, int size)
   out["seg_other_wall"] = (std::max)(0.0, out["segmentation_wall"] - inner_wall);
   out["seg_other_cpu"] = (std::max)(0.0, out["segmentation_cpu"] - inner_cpu);
   out["segments"] = double(segments);
+  std::uint32_t ids_hash = 2166136261u; // FNV-1a of the ids, to compare the sequential and parallel runs
+  for(std::size_t id : ids)
+    ids_hash = (ids_hash ^ std::uint32_t(id)) * 16777619u;
+  out["ids_hash"] = double(ids_hash);
   out["cd"] = quality.cut_discrepancy ? *quality.cut_discrepancy : -1;
   out["hd"] = quality.hamming.hd;
   out["ri_error"] = quality.rand.error;
@@ -427,6 +441,8 @@ Result run_child(const std::string& type, int size, const Source& source)
   std::string command = shell_quote(self) + " --one " + type + " " + std::to_string(size);
   if(!source.file.empty())
     command += " --mesh " + shell_quote(source.file);
+  if(source.parallel)
+    command += " --parallel";
   FILE* pipe = popen(command.c_str(), "r");
   if(pipe == nullptr)
     throw std::runtime_error("cannot run " + command);
@@ -601,6 +617,45 @@ void print_results(const std::string& type, const std::vector<Result>& results)
   std::cout.unsetf(std::ios::fixed);
 }
 
+// The parallel run against the sequential one, per phase: wall times and their ratio; whether
+// the segment ids are the same (a hash of them). Returns whether they are, at every size.
+bool print_speed_up(const std::string& type, const std::vector<Result>& sequential, const std::vector<Result>& parallel)
+{
+  const int w = 11;
+  std::cout << "parallel, " << type << ": wall ns/face on TBB's threads (" << std::thread::hardware_concurrency()
+            << " hardware threads), the speed-up (sequential wall / parallel wall), peak heap B/face\n";
+  std::cout << std::setw(10) << "faces";
+  for(const auto& column : time_columns())
+    std::cout << std::setw(w) << column.second;
+  std::cout << std::setw(w) << "peak heap" << std::setw(w) << "ids" << "\n";
+  bool same = true;
+  for(std::size_t i = 0; i < sequential.size(); ++i)
+  {
+    const Result& s = sequential[i];
+    const Result& p = parallel[i];
+    const double faces = p.at("faces");
+    const bool same_ids = s.at("ids_hash") == p.at("ids_hash") && s.at("segments") == p.at("segments");
+    same = same && same_ids;
+    std::cout << std::setw(10) << std::size_t(faces) << std::fixed << std::setprecision(0);
+    for(const auto& column : time_columns())
+      std::cout << std::setw(w) << 1e9 * p.at(column.first + "_wall") / faces;
+    std::cout << std::setw(w) << p.at("peak_heap") / faces << std::setw(w) << (same_ids ? "same" : "DIFFER") << "\n"
+              << std::setw(10) << "speed-up"
+              << std::setprecision(2);
+    for(const auto& column : time_columns())
+    {
+      const double t = p.at(column.first + "_wall");
+      if(t > 0)
+        std::cout << std::setw(w) << s.at(column.first + "_wall") / t;
+      else
+        std::cout << std::setw(w) << "-";
+    }
+    std::cout << "\n";
+    std::cout.unsetf(std::ios::fixed);
+  }
+  return same;
+}
+
 std::pair<int, int> parse_range(const std::string& text)
 {
   const std::size_t dash = text.find('-');
@@ -642,6 +697,7 @@ int main(int argc, char* argv[])
     std::vector<std::string> types = {"surface_mesh", "polyhedron"};
     std::string one_type;
     int one_size = -1;
+    bool parallel = false;
     for(int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
@@ -660,6 +716,7 @@ int main(int argc, char* argv[])
           source.first = 0;
         subdivisions_given = true;
       }
+      else if(a == "--parallel") parallel = true;
       else if(a == "--one" && i + 2 < argc)
       {
         one_type = argv[++i];
@@ -668,12 +725,15 @@ int main(int argc, char* argv[])
       else
       {
         std::cerr << "usage: " << argv[0] << " [--levels A-B] [--mesh-types surface_mesh,polyhedron[,polyhedron_with_ids]]"
-                  << " [--mesh FILE.off --subdivisions S|A-B]\n";
+                  << " [--mesh FILE.off --subdivisions S|A-B] [--parallel]\n";
         return 2;
       }
     }
     if(!one_type.empty())
+    {
+      source.parallel = parallel;
       return run_one_of_type(one_type, source, one_size);
+    }
     if((source.file.empty() && subdivisions_given) || (!source.file.empty() && levels_given) || types.empty() ||
        source.first < 0 || source.last < source.first || (source.file.empty() && source.last > 10))
     {
@@ -691,27 +751,38 @@ int main(int argc, char* argv[])
                                       : source.file + ", Loop subdivisions ")
               << source.first << "-" << source.last << "; reference: "
               << (source.file.empty() ? "the generated parts" : "the x halves of the bounding box")
-              << "; one thread; each size in a child process\n";
+              << (parallel ? "; one thread, then TBB's threads" : "; one thread") << "; each size in a child process\n";
+    bool same_ids = true;
     for(const std::string& type : types)
     {
-      std::vector<Result> results;
+      std::vector<Result> results[2]; // one thread, TBB's threads
       for(int size = source.first; size <= source.last; ++size)
-      {
-        std::cerr << "pipeline_scaling: " << type << " size " << size << " ..." << std::flush;
-        const double wall0 = psb::wall_seconds();
-        Result r = run_child(type, size, source);
-        for(const char* clock : {"_wall", "_cpu"})
+        for(int threads = 0; threads < (parallel ? 2 : 1); ++threads)
         {
-          const std::string c = clock;
-          r["pipeline" + c] = r.at("copy" + c) + r.at("saliency" + c) + r.at("segmentation" + c);
-          r["total" + c] = r.at("pipeline" + c) + r.at("evaluation" + c);
+          source.parallel = threads == 1;
+          std::cerr << "pipeline_scaling: " << type << " size " << size << (source.parallel ? " parallel" : "")
+                    << " ..." << std::flush;
+          const double wall0 = psb::wall_seconds();
+          Result r = run_child(type, size, source);
+          for(const char* clock : {"_wall", "_cpu"})
+          {
+            const std::string c = clock;
+            r["pipeline" + c] = r.at("copy" + c) + r.at("saliency" + c) + r.at("segmentation" + c);
+            r["total" + c] = r.at("pipeline" + c) + r.at("evaluation" + c);
+          }
+          std::cerr << " " << std::size_t(r.at("faces")) << " faces, " << std::fixed << std::setprecision(1)
+                    << psb::wall_seconds() - wall0 << " s (mesh built in " << r.at("build_wall") << " s)\n";
+          std::cerr.unsetf(std::ios::fixed);
+          results[threads].push_back(r);
         }
-        std::cerr << " " << std::size_t(r.at("faces")) << " faces, " << std::fixed << std::setprecision(1)
-                  << psb::wall_seconds() - wall0 << " s (mesh built in " << r.at("build_wall") << " s)\n";
-        std::cerr.unsetf(std::ios::fixed);
-        results.push_back(r);
-      }
-      print_results(type, results);
+      print_results(type, results[0]);
+      if(parallel)
+        same_ids = print_speed_up(type, results[0], results[1]) && same_ids;
+    }
+    if(!same_ids)
+    {
+      std::cerr << "Error: the parallel run's segment ids differ from the sequential run's\n";
+      return EXIT_FAILURE;
     }
     return EXIT_SUCCESS;
   }

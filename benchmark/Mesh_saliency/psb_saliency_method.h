@@ -72,6 +72,7 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "boundary_weight") s.saliency.boundary_weight = value;
     else if(name == "part_size_weight") s.saliency.part_size_weight = value;
     else if(name == "convex_protrusion_only") s.saliency.convex_protrusion_only = value != 0;
+    else if(name == "parallel") s.parallel = value != 0; // the segmentation's parallel steps (the saliency stays sequential)
     else throw std::invalid_argument("unknown saliency setting '" + name + "'");
   }
   s.check("psb_benchmark --set");

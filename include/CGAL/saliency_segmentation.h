@@ -270,9 +270,9 @@ std::size_t segmentation_from_saliency_values(const TriangleMesh& tm, VertexSali
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB) or
           `CGAL::Parallel_if_available_tag`: with a parallel tag the mesh copy, the vertex
-          saliency, the salient features and the noise step's smoothing run on TBB's threads; the
-          growth and the cuts run on one (each starts from what the previous cuts left). The ids
-          are the same whichever is chosen.
+          saliency, the salient features, the noise step's smoothing and the search for sub-parts
+          (one segment per task) run on TBB's threads; the main loop's growth and cuts run on one
+          (each starts from what the previous cuts left). The ids are the same whichever is chosen.
   \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph` whose faces are triangles
   \tparam FaceSegmentMap a model of `WritablePropertyMap` with
           `boost::graph_traits<TriangleMesh>::%face_descriptor` as key and `std::size_t` as value

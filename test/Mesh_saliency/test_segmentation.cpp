@@ -856,6 +856,72 @@ BOOST_AUTO_TEST_CASE(parallel_tags_give_the_sequential_ids)
   }
 }
 
+// The sub-parts of different segments are searched on TBB's threads with the parallel setting
+// (when linked), each search with a cutter of its own, and split off in the segments' order: the
+// table is the sequential search's, face for face, id for id. Two halves of a sphere, each with
+// two small limbs, so that both searches find sub-parts to split off.
+BOOST_AUTO_TEST_CASE(parallel_sub_parts_are_the_sequential_ones)
+{
+  const std::vector<ms::Limb> limbs = {{{1, 0.6, 0}, 0.25, 0.5}, {{1, -0.6, 0.3}, 0.25, 0.45},
+                                       {{-1, 0.5, -0.2}, 0.25, 0.5}, {{-1, -0.6, 0}, 0.25, 0.55}};
+  const Shape shape = ms::make_limbed_sphere(5, limbs, {1.0, 1.0, 1.0});
+  const msi::Mesh_arrays mesh = msi::make_mesh_arrays(to_mesh<Surface_mesh>(shape), CGAL::parameters::default_values(), "test");
+  BOOST_REQUIRE(mesh.number_of_faces >= msi::minimum_parallel_size);
+  msi::Segmentation_settings settings;
+  msi::Vertex_factors factors;
+  const std::vector<double> saliency = msi::compute_vertex_saliency(mesh, settings.saliency, factors);
+  const std::vector<msi::Index> features = msi::salient_features(mesh, saliency, settings.saliency_threshold, 3);
+  const msi::Dual_graph graph = msi::make_dual_graph(mesh);
+  const double sliver_area = settings.sliver_fraction * mesh.total_area;
+
+  const auto sub_parts = [&](bool parallel, std::vector<msi::Index>& segment_of) {
+    settings.parallel = parallel;
+    msi::Segmentation_timings timings;
+    msi::Part_cutter cutter(mesh, graph, settings, timings);
+    segment_of.assign(mesh.number_of_faces, msi::no_index);
+    msi::Segment_table segments(mesh, segment_of);
+    std::vector<msi::Index> half[2];
+    for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
+      half[mesh.points[mesh.face_vertices[f][0]][0] < 0].push_back(msi::Index(f));
+    segments.add(half[0]);
+    segments.add(half[1]);
+    msi::cut_sub_parts(mesh, saliency, features, settings, sliver_area, cutter, segments, segment_of);
+    BOOST_TEST(timings.boundary_smoothing.cpu > 0);
+    std::vector<std::pair<std::vector<msi::Index>, double>> table;
+    for(std::size_t s = 0; s < segments.size(); ++s) table.emplace_back(segments.faces(s), segments.area(s));
+    return table;
+  };
+  std::vector<msi::Index> sequential_ids, parallel_ids;
+  const auto sequential = sub_parts(false, sequential_ids);
+  const auto parallel = sub_parts(true, parallel_ids);
+  BOOST_TEST(sequential_ids == parallel_ids, boost::test_tools::per_element());
+  BOOST_REQUIRE(sequential.size() == parallel.size());
+  for(std::size_t s = 0; s < sequential.size(); ++s)
+  {
+    BOOST_TEST(sequential[s].first == parallel[s].first, boost::test_tools::per_element());
+    BOOST_TEST(sequential[s].second == parallel[s].second); // the same sums, bit for bit
+  }
+  // sub-parts split off both halves
+  std::set<int> halves_split;
+  for(std::size_t s = 2; s < sequential.size(); ++s)
+    halves_split.insert(mesh.points[mesh.face_vertices[sequential[s].first.front()][0]][0] < 0);
+  BOOST_TEST_MESSAGE("sub-parts: " << sequential.size() - 2);
+  BOOST_TEST(halves_split.size() == 2u);
+}
+
+// The effective areas of the part saliency, computed per face on TBB's threads with the parallel
+// setting, are the sequential ones bit for bit, and sum to 1 over the mesh.
+BOOST_AUTO_TEST_CASE(parallel_effective_areas_are_the_sequential_ones)
+{
+  const msi::Mesh_arrays mesh =
+      msi::make_mesh_arrays(to_mesh<Surface_mesh>(ms::make_default_shape()), CGAL::parameters::default_values(), "test");
+  BOOST_REQUIRE(mesh.number_of_faces >= msi::minimum_parallel_size);
+  const std::vector<double> sequential = msi::relative_effective_areas(mesh, 0.5);
+  BOOST_TEST(msi::relative_effective_areas(mesh, 0.5, true) == sequential, boost::test_tools::per_element());
+  BOOST_TEST(std::accumulate(sequential.begin(), sequential.end(), 0.0) == 1.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(*std::min_element(sequential.begin(), sequential.end()) >= 0.0);
+}
+
 // Concave creases are told from convex ones by the mesh's orientation, not by the faces' own:
 // the same triangles listed the other way round (oriented inwards) give the same segments.
 // (Before, the inward mesh of the default shape gave 13 segments instead of 6.)

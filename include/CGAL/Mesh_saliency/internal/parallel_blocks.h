@@ -24,6 +24,7 @@
 #  include <tbb/blocked_range.h>
 #  include <tbb/enumerable_thread_specific.h>
 #  include <tbb/parallel_for.h>
+#  include <tbb/partitioner.h>
 #endif
 
 namespace CGAL {
@@ -101,6 +102,36 @@ void for_each_block_with_workspace(std::size_t n, bool parallel, const MakeWorks
     auto workspace = make_workspace();
     body(workspace, std::size_t(0), n);
   }
+}
+
+// Calls body(workspace, i) for every i in [0, count) on TBB's threads, one index at a time
+// (for tasks of very unequal costs: give the costliest the smallest indices, so that they start
+// first), with one workspace per thread made by make_workspace(); then calls
+// finish(workspace) on each workspace made, on the calling thread. Returns false, having done
+// nothing, when TBB is not linked: the caller then runs its sequential path.
+template <class MakeWorkspace, class Body, class Finish>
+bool parallel_for_each_index(std::size_t count, const MakeWorkspace& make_workspace, const Body& body,
+                             const Finish& finish)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::enumerable_thread_specific<decltype(make_workspace())> workspaces(make_workspace);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, count, 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i < r.end(); ++i)
+          body(workspaces.local(), i);
+      },
+      tbb::simple_partitioner());
+  for(auto& workspace : workspaces)
+    finish(workspace);
+  return true;
+#else
+  CGAL_USE(count);
+  CGAL_USE(make_workspace);
+  CGAL_USE(body);
+  CGAL_USE(finish);
+  return false;
+#endif
 }
 
 } // namespace internal

@@ -15,6 +15,7 @@
 
 #include <CGAL/Mesh_saliency/internal/boundary_strength.h>
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+#include <CGAL/Mesh_saliency/internal/parallel_blocks.h>
 #include <CGAL/Mesh_saliency/internal/rings.h>
 
 #include <algorithm>
@@ -40,23 +41,29 @@ inline double solid_angle(const Vec3& a, const Vec3& b, const Vec3& c)
 // different units, so each is taken relative to its total over the mesh before the blend,
 // A_E(f) = delta A_S(f) / A_S(M) + (1 - delta) A_G(f) / A_G(M). The values sum to 1 over
 // the mesh, which makes the relative part size of a face set the sum of its values.
-inline std::vector<double> relative_effective_areas(const Mesh_arrays& mesh, double delta)
+// With `parallel`, the per-face values are computed on TBB's threads; the total is summed in
+// face order all the same, so that the values are the sequential ones bit for bit.
+inline std::vector<double> relative_effective_areas(const Mesh_arrays& mesh, double delta, bool parallel = false)
 {
   std::vector<double> gauss(mesh.number_of_faces);
+  for_each_block(mesh.number_of_faces, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t f = first; f < last; ++f)
+    {
+      const auto& fv = mesh.face_vertices[f];
+      gauss[f] = solid_angle(mesh.vertex_normals[fv[0]], mesh.vertex_normals[fv[1]], mesh.vertex_normals[fv[2]]);
+    }
+  });
   double total_gauss = 0;
-  for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
-  {
-    const auto& fv = mesh.face_vertices[f];
-    gauss[f] = solid_angle(mesh.vertex_normals[fv[0]], mesh.vertex_normals[fv[1]], mesh.vertex_normals[fv[2]]);
-    total_gauss += gauss[f];
-  }
+  for(double g : gauss) total_gauss += g;
   // A flat mesh has no Gauss area: then only the surface area counts.
   const double surface_weight = total_gauss > 0 ? delta : 1.0;
   const double surface_scale = mesh.total_area > 0 ? surface_weight / mesh.total_area : 0.0;
   const double gauss_scale = total_gauss > 0 ? (1.0 - surface_weight) / total_gauss : 0.0;
   std::vector<double> effective(mesh.number_of_faces);
-  for(std::size_t f = 0; f < mesh.number_of_faces; ++f)
-    effective[f] = surface_scale * mesh.face_areas[f] + gauss_scale * gauss[f];
+  for_each_block(mesh.number_of_faces, parallel, [&](std::size_t first, std::size_t last) {
+    for(std::size_t f = first; f < last; ++f)
+      effective[f] = surface_scale * mesh.face_areas[f] + gauss_scale * gauss[f];
+  });
   return effective;
 }
 

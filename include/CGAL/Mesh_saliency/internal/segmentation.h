@@ -48,7 +48,7 @@ struct Segmentation_settings
   double sliver_fraction = 0.005;        // segments below this fraction of the surface area join a neighbour
   unsigned maximum_band_depth = 64;      // deeper fuzzy regions are cut coarse to fine (Part_cutter)
   std::size_t maximum_iteration_depth = 64;
-  bool parallel = false;                 // the features and the noise step's passes on TBB's threads (the same ids)
+  bool parallel = false;                 // the features, the noise step's passes and the sub-parts on TBB's threads (the same ids)
   Segmentation_variant variant = Segmentation_variant::MINIMA_RULE;
   double concavity_threshold = 3.0; // MINIMA_RULE: a crease edge is this many times more concave than the mesh's mean
   double crease_fraction = 0.4;      // MINIMA_RULE: boundaries with less of their length on creases merge

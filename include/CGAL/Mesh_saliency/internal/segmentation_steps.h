@@ -19,16 +19,20 @@
 #include <CGAL/Mesh_saliency/internal/boundary_graph_cut.h>
 #include <CGAL/Mesh_saliency/internal/dual_graph.h>
 #include <CGAL/Mesh_saliency/internal/mesh_arrays.h>
+#include <CGAL/Mesh_saliency/internal/parallel_blocks.h>
 #include <CGAL/Mesh_saliency/internal/part_saliency.h>
 #include <CGAL/Mesh_saliency/internal/region_growing.h>
+#include <CGAL/Mesh_saliency/internal/rings.h>
 #include <CGAL/Mesh_saliency/internal/salient_features.h>
 #include <CGAL/Mesh_saliency/internal/segment_table.h>
 #include <CGAL/Mesh_saliency/internal/segmentation.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -135,8 +139,10 @@ public:
   Part_cutter(const Mesh_arrays& mesh, const Dual_graph& graph, const Segmentation_settings& settings,
               Segmentation_timings& time)
     : mesh_(mesh), graph_(graph), time_(time), workspace_(mesh.number_of_faces),
-      relative_areas_(relative_effective_areas(mesh, settings.effective_area_weight)),
-      part_(mesh, relative_areas_, settings.saliency.part_weights()), in_part_(mesh.number_of_faces, 0)
+      relative_areas_(std::make_shared<const std::vector<double>>(
+          relative_effective_areas(mesh, settings.effective_area_weight, settings.parallel))),
+      part_weights_(settings.saliency.part_weights()), part_(mesh, *relative_areas_, part_weights_),
+      in_part_(mesh.number_of_faces, 0)
   {
     const unsigned full_depth = settings.fuzzy_region_depth > 0
                                     ? settings.fuzzy_region_depth
@@ -155,7 +161,18 @@ public:
     }
   }
 
+  // A cutter for another thread: the same mesh, settings and effective areas, scratch space and
+  // timings of its own. Its parts are those `prototype` would cut: nothing carries over from
+  // one part to the next (the part's state and the workspaces are emptied after each).
+  Part_cutter(const Part_cutter& prototype, Segmentation_timings& time)
+    : mesh_(prototype.mesh_), graph_(prototype.graph_), time_(time), workspace_(mesh_.number_of_faces),
+      relative_areas_(prototype.relative_areas_), part_weights_(prototype.part_weights_),
+      part_(mesh_, *relative_areas_, part_weights_), in_part_(mesh_.number_of_faces, 0), cut_(prototype.cut_),
+      fine_cut_(prototype.fine_cut_)
+  {}
+
   Face_workspace& workspace() { return workspace_; }
+  Segmentation_timings& timings() { return time_; }
 
   template <class Available>
   std::vector<Index> grow(Index seed, const Available& available, const Growth_settings& growth)
@@ -187,7 +204,8 @@ private:
   Segmentation_timings& time_;
   Face_workspace workspace_;
   Boundary_cut_workspace cut_workspace_;
-  std::vector<double> relative_areas_;
+  std::shared_ptr<const std::vector<double>> relative_areas_; // shared with the other threads' cutters
+  Part_weights part_weights_;
   Part_saliency_state part_;
   std::vector<char> in_part_;
   Graph_cut_settings cut_, fine_cut_;
@@ -210,6 +228,11 @@ private:
 // depth on, chosen by all five folds over half (0.1098 / 0.1081) and over 0.05-0.15 and 0.75
 // (in sample 0.1088-0.1089 / 0.1068-0.1072 and 0.1115 / 0.1084). The fraction and the growth
 // size have a plateau at 0.25-0.35 and 0.4-0.6 of PR_min.)
+//
+// The segments are searched independently: a search grows only within its segment, and a vertex
+// it stops seeding has a face in that segment, so it could seed no other. With `settings.parallel`
+// the searches run on TBB's threads, each with a cutter of its own; the sub-parts are then split
+// off in the order of the segments, so that the ids are those of the sequential search.
 inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& saliency,
                           const std::vector<Index>& features, const Segmentation_settings& settings,
                           double sliver_area, Part_cutter& cutter, Segment_table& segments,
@@ -217,41 +240,102 @@ inline void cut_sub_parts(const Mesh_arrays& mesh, const std::vector<double>& sa
 {
   if(!(settings.sub_part_fraction > 0))
     return;
-  Growth_settings growth;
-  growth.minimum_part_size = settings.sub_part_growth_size * settings.minimum_part_size;
   std::vector<Index> seeds = features;
   std::stable_sort(seeds.begin(), seeds.end(), [&](Index u, Index v) { return saliency[u] > saliency[v]; });
-  std::vector<char> tried(mesh.number_of_vertices, 0);
   const std::size_t existing = segments.size();
-  for(std::size_t s = 0; s < existing; ++s)
-  {
-    const auto in_segment = [&](Index f) { return segment_of[f] == Index(s); };
-    bool split = false;
+  std::vector<std::vector<std::vector<Index>>> found(existing);
+
+  // The sub-parts of segment s, in the order they are found. `taken` holds the faces of those
+  // found so far: out of the segment from then on, as if already split off.
+  const auto search = [&](std::size_t s, Part_cutter& part_cutter, Stamped_set& taken, Stamped_set& tried) {
+    taken.clear();
+    tried.clear();
+    const auto in_segment = [&](Index f) { return segment_of[f] == Index(s) && !taken.contains(f); };
+    const auto seed_no_more = [&](const std::vector<Index>& faces) {
+      for(Index f : faces)
+        for(Index v : mesh.face_vertices[f]) tried.insert(v);
+    };
+    Growth_settings growth;
+    growth.minimum_part_size = settings.sub_part_growth_size * settings.minimum_part_size;
+    double area_left = segments.area(s);
     for(Index seed : seeds)
     {
-      if(tried[seed] || !all_faces_around(mesh, seed, in_segment))
+      if(tried.contains(seed) || !all_faces_around(mesh, seed, in_segment))
         continue;
-      tried[seed] = 1;
-      const double largest = settings.sub_part_fraction * segments.area(s);
+      tried.insert(seed);
+      const double largest = settings.sub_part_fraction * area_left;
       growth.maximum_area = largest;
-      const std::vector<Index> grown = cutter.grow(seed, in_segment, growth);
+      const std::vector<Index> grown = part_cutter.grow(seed, in_segment, growth);
       if(grown.empty() || area_of(mesh, grown) > largest)
       {
-        flag_vertices(mesh, grown, tried);
+        seed_no_more(grown);
         continue;
       }
-      std::vector<Index> smoothed = cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
+      std::vector<Index> smoothed = part_cutter.smooth(grown, in_segment, settings.sub_part_inner_depth);
       const double area = area_of(mesh, smoothed);
       if(smoothed.empty() || area > largest || area < sliver_area)
       {
-        flag_vertices(mesh, grown, tried);
+        seed_no_more(grown);
         continue;
       }
-      flag_vertices(mesh, smoothed, tried);
-      segments.split_off(s, std::move(smoothed));
-      split = true;
+      seed_no_more(smoothed);
+      for(Index f : smoothed) taken.insert(f);
+      area_left -= area; // as Segment_table::split_off() takes it from the segment's area
+      found[s].push_back(std::move(smoothed));
     }
-    if(split)
+  };
+
+  bool searched = false;
+  if(settings.parallel && existing > 1 && mesh.number_of_faces >= minimum_parallel_size)
+  {
+    // the largest segments first: a search costs about its segment's size
+    std::vector<std::size_t> order(existing);
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return segments.faces(a).size() > segments.faces(b).size();
+    });
+    struct Searcher
+    {
+      explicit Searcher(const Part_cutter& prototype, const Mesh_arrays& mesh)
+        : cutter(prototype, time), taken(mesh.number_of_faces), tried(mesh.number_of_vertices)
+      {}
+      Segmentation_timings time;
+      Part_cutter cutter;
+      Stamped_set taken, tried;
+    };
+    Segmentation_timings& total = cutter.timings();
+    const auto start = std::chrono::steady_clock::now();
+    double growth_wall = 0, smoothing_wall = 0;
+    searched = parallel_for_each_index(
+        existing, [&] { return std::make_unique<Searcher>(cutter, mesh); },
+        [&](std::unique_ptr<Searcher>& searcher, std::size_t i) {
+          search(order[i], searcher->cutter, searcher->taken, searcher->tried);
+        },
+        [&](const std::unique_ptr<Searcher>& searcher) {
+          total.region_growing.cpu += searcher->time.region_growing.cpu;
+          total.boundary_smoothing.cpu += searcher->time.boundary_smoothing.cpu;
+          growth_wall += searcher->time.region_growing.wall;
+          smoothing_wall += searcher->time.boundary_smoothing.wall;
+        });
+    // The threads' times overlap: the elapsed time is shared out between the two phases.
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if(searched && growth_wall + smoothing_wall > 0)
+    {
+      total.region_growing.wall += elapsed * growth_wall / (growth_wall + smoothing_wall);
+      total.boundary_smoothing.wall += elapsed * smoothing_wall / (growth_wall + smoothing_wall);
+    }
+  }
+  if(!searched)
+  {
+    Stamped_set taken(mesh.number_of_faces), tried(mesh.number_of_vertices);
+    for(std::size_t s = 0; s < existing; ++s)
+      search(s, cutter, taken, tried);
+  }
+  for(std::size_t s = 0; s < existing; ++s)
+  {
+    for(std::vector<Index>& part : found[s])
+      segments.split_off(s, std::move(part));
+    if(!found[s].empty())
       segments.prune(s);
   }
 }
