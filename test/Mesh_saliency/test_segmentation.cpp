@@ -816,9 +816,9 @@ BOOST_AUTO_TEST_CASE(segmentation_is_deterministic_and_mesh_types_agree)
   BOOST_TEST(a == p);
 }
 
-// The parallel tags run the mesh copy, the saliency, the features and the noise step's passes on
-// TBB's threads (when linked): the ids are those of the sequential call, on both mesh types and
-// through every entry point.
+// The parallel tags run the mesh copy, the saliency, the features, the noise step's passes, the
+// effective areas and the sub-parts on TBB's threads (when linked): the ids are those of the
+// sequential call, on both mesh types and through every entry point.
 BOOST_AUTO_TEST_CASE(parallel_tags_give_the_sequential_ids)
 {
   const Shape shape = ms::make_default_shape(); // above the size where the loops go parallel
