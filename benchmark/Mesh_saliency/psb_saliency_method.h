@@ -63,6 +63,7 @@ inline void apply_saliency_overrides(CGAL::Mesh_saliency::internal::Segmentation
     else if(name == "noise_smoothing_iterations") s.noise.maximum_iterations = unsigned(value);
     else if(name == "noise_crease_magnitude") s.noise.crease_magnitude = value;
     else if(name == "noise_shortness_relief") s.noise.shortness_relief = value;
+    else if(name == "noise_relief_carried_ratio") s.noise.relief_carried_ratio = value;
     else if(name == "sub_part_fraction") s.sub_part_fraction = value;
     else if(name == "sub_part_growth_size") s.sub_part_growth_size = value;
     else if(name == "sub_part_inner_depth") s.sub_part_inner_depth = value;

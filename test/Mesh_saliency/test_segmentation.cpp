@@ -653,6 +653,30 @@ BOOST_AUTO_TEST_CASE(crease_magnitude_spares_short_boundaries)
   BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
 }
 
+// The relief's perimeter of a segment leaves out its boundaries with neighbours smaller than the
+// carried ratio times its area (the parts it carries), and keeps the others. Head 0 (area 10)
+// carries an ear 1 (area 1, boundary 2) and meets the body 2 (area 100, boundary 3).
+BOOST_AUTO_TEST_CASE(relief_perimeters_leave_out_carried_parts)
+{
+  struct Length { double length; };
+  const std::map<std::pair<msi::Index, msi::Index>, Length> boundaries = {{{0, 1}, {2.0}}, {{0, 2}, {3.0}}};
+  const std::vector<double> area = {10.0, 1.0, 100.0};
+  std::vector<double> perimeter;
+  msi::Segment_table::relief_perimeters(boundaries, area, 0.0, perimeter);
+  BOOST_TEST(perimeter == (std::vector<double>{5.0, 2.0, 3.0}), boost::test_tools::per_element());
+  // the ear is 0.1 of the head, the head 0.1 of the body: both carried, the ear by the head, the
+  // head by the body; the ear's own boundary counts (the head is larger)
+  msi::Segment_table::relief_perimeters(boundaries, area, 0.5, perimeter);
+  BOOST_TEST(perimeter == (std::vector<double>{3.0, 2.0, 0.0}), boost::test_tools::per_element());
+  msi::Segment_table::relief_perimeters(boundaries, area, 0.1, perimeter); // exactly 0.1: not below
+  BOOST_TEST(perimeter == (std::vector<double>{5.0, 2.0, 3.0}), boost::test_tools::per_element());
+  msi::Segmentation_settings invalid;
+  invalid.noise.relief_carried_ratio = -0.5;
+  BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+  invalid.noise.relief_carried_ratio = std::numeric_limits<double>::infinity();
+  BOOST_CHECK_THROW(invalid.check("test"), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(minima_rule_keeps_long_protrusions_without_crease)
 {
   // a capsule of radius 0.1 cut across its smooth cylinder: no concave edge on the cut, but an

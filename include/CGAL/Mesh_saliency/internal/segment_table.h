@@ -189,6 +189,24 @@ public:
     return short_area > 0 ? (std::min)(1.0, smaller_area / short_area) : 1.0;
   }
 
+  // Each segment's perimeter for the shortness relief (see set_crease_magnitude()): the lengths of
+  // its boundaries (the keys of `boundaries`, pairs of segment ids, map to values with a
+  // `length`), less those with a neighbour smaller than `carried_ratio` times its area: the parts
+  // it carries. 0: the whole perimeter.
+  template <class BoundaryMap>
+  static void relief_perimeters(const BoundaryMap& boundaries, const std::vector<double>& area, double carried_ratio,
+                                std::vector<double>& perimeter)
+  {
+    perimeter.assign(area.size(), 0.0);
+    for(const auto& [key, b] : boundaries)
+    {
+      if(!(area[key.second] < carried_ratio * area[key.first]))
+        perimeter[key.first] += b.length;
+      if(!(area[key.first] < carried_ratio * area[key.second]))
+        perimeter[key.second] += b.length;
+    }
+  }
+
   // In [0, 1]: how deep a boundary's creases are on a noisy mesh, its mean concavity (`magnitude`,
   // the length-weighted sum of its edges' concavities, over `length`) over `crease_magnitude`
   // times the mesh's mean, at most 1 (see set_crease_magnitude()); 1 where there is nothing to
@@ -273,12 +291,7 @@ public:
       const std::size_t alive = number_alive();
       if(spare_short)
       {
-        perimeter.assign(area_.size(), 0.0);
-        for(const auto& [key, b] : boundaries)
-        {
-          perimeter[key.first] += b.length;
-          perimeter[key.second] += b.length;
-        }
+        relief_perimeters(boundaries, area_, carried_ratio_, perimeter);
       }
       auto weakest = boundaries.end();
       for(int round = 0; round < (weak_only ? 1 : 2) && weakest == boundaries.end(); ++round)
@@ -343,16 +356,21 @@ public:
   // noise's long grooves around a cup's body (9 to 13): depth alone cannot tell them apart, a
   // protrusion can. The whole perimeter, not the pair's boundary: a chunk of a smooth body (the
   // coarse-to-fine cut's defect) has a short boundary with each neighbour but a long perimeter.
+  // Except the boundaries with neighbours smaller than `carried_ratio` times the side's area
+  // (relief_perimeters()): the parts that the side carries, a head's ears, do not make it any
+  // less a protrusion (a body chunk's neighbours are the body and chunks of its size).
   // (Measured on the 190 development models, benchmark/README.md, issue 26.)
-  void set_crease_magnitude(double magnitude, double shortness_relief = 0)
+  void set_crease_magnitude(double magnitude, double shortness_relief = 0, double carried_ratio = 0)
   {
     crease_magnitude_ = magnitude;
     shortness_relief_ = shortness_relief;
+    carried_ratio_ = carried_ratio;
   }
 
 private:
   double mean_concavity_;
   double crease_magnitude_ = 0, shortness_relief_ = 0;
+  double carried_ratio_ = 0;
   const Mesh_arrays& mesh_;
   std::vector<Index>& segment_of_;
   std::vector<std::vector<Index>> faces_;

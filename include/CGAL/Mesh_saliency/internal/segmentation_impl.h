@@ -65,7 +65,8 @@ void build_segment_hierarchy(const Mesh_arrays& input_mesh, const std::vector<do
   Part_cutter cutter(mesh, graph, settings, time);
   Segment_table segments(mesh, segment_of);
   if(noisy)
-    segments.set_crease_magnitude(settings.noise.crease_magnitude, settings.noise.shortness_relief);
+    segments.set_crease_magnitude(settings.noise.crease_magnitude, settings.noise.shortness_relief,
+                                  settings.noise.relief_carried_ratio);
 
   std::vector<Index> features;
   {

@@ -275,6 +275,12 @@ struct Noise_settings
   // (Measured with three seeds of noise: p = 2 chosen over 3 by every fold at 0.1, 0.2 and 0.4
   // edge lengths, 1.5 as good, 1 worse; benchmark/README.md, issue 26, stop 40.)
   double shortness_relief = 2;
+  // ... and that perimeter leaves out the boundaries with neighbours smaller than this times the
+  // side's area, the parts it carries (Segment_table::relief_perimeters()); 0: none left out.
+  // (Measured with three seeds of noise at 0.1, 0.2 and 0.4 edge lengths and 0.002 bounding-box
+  // diagonals, pooled: 1 chosen over 0 and 0.5 by every fold; benchmark/README.md, issue 26,
+  // stop 42.)
+  double relief_carried_ratio = 1.0;
   // On a noisy mesh, Segmentation_settings::remainder_crease_ratio is this instead: a part of the
   // main loop must pass the merging's own crease test against the remainder, or be short.
   double remainder_crease_ratio = 1.0;
@@ -302,6 +308,8 @@ struct Noise_settings
       fail("the noise crease magnitude must be finite and non-negative");
     if(!(shortness_relief >= 0) || !std::isfinite(shortness_relief))
       fail("the noise shortness relief must be finite and non-negative");
+    if(!(relief_carried_ratio >= 0) || !std::isfinite(relief_carried_ratio))
+      fail("the noise relief carried ratio must be finite and non-negative");
     if(!(remainder_crease_ratio >= 0) || !std::isfinite(remainder_crease_ratio))
       fail("the noise remainder crease ratio must be finite and non-negative");
   }
