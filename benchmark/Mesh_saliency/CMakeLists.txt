@@ -110,8 +110,9 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   set_tests_properties(psb_benchmark_remesh_reproducible PROPERTIES FIXTURES_REQUIRED "psb_remesh_run;psb_remesh_segment")
 endif()
 
-# `run` with a time limit: model 1 is small, model 2 a generated sphere with limbs of 327,680
-# faces, far too large for one second. Each model and method runs in a child process of its
+# `run` with a time limit: model 1 is small, model 2 a generated sphere with limbs of 1,310,720
+# faces, far too large for one second (reading its file alone takes about 2 s; the 327,680 faces
+# of level 7 took about 1 s by stop 42, and the test became a race). Each model and method runs in a child process of its
 # own; the child of model 2 is stopped, its rows say timeout and the limit, it is counted with
 # the problems, the run goes on and exits with 0.
 if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
@@ -122,7 +123,7 @@ if(MESH_SALIENCY_BUILD_TESTS OR MESH_SALIENCY_BUILD_EXAMPLES)
   file(WRITE "${_psb_timeout}/data/nseg_by_model.txt" "2\n6\n")
   file(MAKE_DIRECTORY "${_psb_timeout}/data/seg/2")
   add_test(NAME psb_benchmark_timeout_data
-           COMMAND make_test_model 7 "${_psb_timeout}/data/off/2.off" "${_psb_timeout}/data/seg/2/2_0.seg")
+           COMMAND make_test_model 8 "${_psb_timeout}/data/off/2.off" "${_psb_timeout}/data/seg/2/2_0.seg")
   set_tests_properties(psb_benchmark_timeout_data PROPERTIES FIXTURES_SETUP psb_timeout_data)
   add_test(NAME psb_benchmark_run_timeout
            COMMAND psb_benchmark run --data "${_psb_timeout}/data" --ids 1-2 --methods none,saliency --timeout 1
