@@ -68,7 +68,8 @@ const char* const usage_text =
   "pipeline). run computes each model and method in a child process of its own, stopped\n"
   "after --timeout seconds (default 600, 0 = no limit), its address space limited to\n"
   "--memory MB (default 0 = no limit); a child that crashes or is stopped is a row of\n"
-  "results.csv with status crashed or timeout. folds runs every candidate (a --set list;\n"
+  "results.csv with status crashed or timeout (human and folds: people's agreement in a child\n"
+  "per model too, without limits). folds runs every candidate (a --set list;\n"
   "'defaults' for none) and, for each of the five folds, scores on the fold the candidate best\n"
   "on the other four. --perturb (run, folds, human) changes every model before it is segmented,\n"
   "reproducibly from --seed (default 1), in the order given: noise=S moves each vertex along\n"
@@ -854,9 +855,54 @@ int run(const Arguments& args, const std::string& command)
 }
 
 // The human-vs-human scores of every model (the `human` sub-command's per-model row).
+// human_model() in a child process of its own, as run_model_isolated() runs the methods: a crash
+// while the model is loaded or perturbed (CGAL 5.5.1's isotropic_remeshing() on models 284 and
+// 302 at 0.5 mean edge lengths) is a problem of that model, not the end of `human` or `folds`.
+const std::string lost_human_child = "human segmentations: ";
+
+void human_model_isolated(const psb::Dataset& data, int model, Model_result& r)
+{
+  r.model = model;
+  const psb::Child_outcome child = psb::run_in_child(0, 0, [&] {
+    Model_result one;
+    human_model(data, model, one);
+    psb::Record_writer w;
+    w.count(one.faces).count(one.humans).count(one.ok).count(one.problems.size());
+    for(const std::string& p : one.problems)
+      w.text(p);
+    const psb::Scores mean = one.human.mean();
+    w.count(mean.cd.has_value()).number(mean.cd.value_or(0));
+    for(double v : mean.value)
+      w.number(v);
+    return w.str();
+  });
+  if(child.status != psb::Child_outcome::finished)
+  {
+    r.problems.push_back(lost_human_child +
+                         (child.status == psb::Child_outcome::timeout ? "timeout: " : "crashed: ") + child.message);
+    return;
+  }
+  psb::Record_reader in(child.output);
+  r.faces = in.count();
+  r.humans = in.count();
+  r.ok = in.count() != 0;
+  r.problems.resize(in.count());
+  for(std::string& p : r.problems)
+    p = in.text();
+  psb::Scores mean;
+  const bool has_cd = in.count() != 0;
+  const double cd = in.number();
+  if(has_cd)
+    mean.cd = cd;
+  for(double& v : mean.value)
+    v = in.number();
+  if(r.ok)
+    r.human.add(mean); // one term: its mean is the child's, bit for bit
+}
+
 std::vector<Model_result> human_results(const psb::Dataset& data, const std::vector<int>& models, std::size_t jobs)
 {
-  return for_each_model(models, jobs, [&](int model, Model_result& r) { human_model(data, model, r); },
+  return for_each_model(models, jobs, [&](int model, Model_result& r) { human_model_isolated(data, model, r); },
                         [](std::size_t, const std::vector<Model_result>&) {});
 }
 
@@ -1027,6 +1073,12 @@ int folds(const Arguments& args, const std::string& command)
   {
     set_seed(k);
     const std::vector<Model_result> h = human_results(data, models, jobs);
+    // the models whose child was lost (the other problems of people's files are the methods' too)
+    for(std::size_t i = 0; i < h.size(); ++i)
+      for(const std::string& p : h[i].problems)
+        if(p.rfind(lost_human_child, 0) == 0)
+          problems.push_back(std::string("people") + (several_seeds ? ", seed" + std::to_string(seeds[k]) : std::string()) +
+                           ", model " + std::to_string(models[i]) + ": " + p);
     humans.insert(humans.end(), h.begin(), h.end());
   }
   const psb::Fold_selection selection = psb::select_by_folds(rows, scores, metric);
