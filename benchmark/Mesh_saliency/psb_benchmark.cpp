@@ -325,6 +325,7 @@ struct Model_result
   std::vector<Method_result> methods;
   psb::Score_mean human; // `human` sub-command
   bool ok = false;
+  bool child_lost = false; // human_model_isolated(): its child process crashed or timed out
 };
 
 // What both `run` and `human` need of one model: the mesh, its evaluator and
@@ -419,6 +420,26 @@ void run_model(const psb::Dataset& data, int model, const std::vector<Run_method
   }
 }
 
+// Scores through the pipe of psb_isolation.h, exactly (hexadecimal floats).
+void write_scores(psb::Record_writer& w, const psb::Scores& scores)
+{
+  w.count(scores.cd.has_value()).number(scores.cd.value_or(0));
+  for(double v : scores.value)
+    w.number(v);
+}
+
+psb::Scores read_scores(psb::Record_reader& in)
+{
+  psb::Scores scores;
+  const bool has_cd = in.count() != 0;
+  const double cd = in.number();
+  if(has_cd)
+    scores.cd = cd;
+  for(double& v : scores.value)
+    v = in.number();
+  return scores;
+}
+
 // A Model_result of one method through the pipe of psb_isolation.h, exactly.
 std::string encode(const Model_result& r)
 {
@@ -427,10 +448,8 @@ std::string encode(const Model_result& r)
   for(const std::string& p : r.problems)
     w.text(p);
   const Method_result& m = r.methods.at(0);
-  w.count(m.ok).text(m.message).count(m.segments).count(m.target).count(m.scores.cd.has_value());
-  w.number(m.scores.cd.value_or(0));
-  for(double v : m.scores.value)
-    w.number(v);
+  w.count(m.ok).text(m.message).count(m.segments).count(m.target);
+  write_scores(w, m.scores);
   w.count(m.timings.phases().size());
   for(const psb::Phase& p : m.timings.phases())
     w.text(p.name).number(p.wall).number(p.cpu);
@@ -453,12 +472,7 @@ Model_result decode(const std::string& bytes)
   m.message = in.text();
   m.segments = in.count();
   m.target = in.count();
-  const bool has_cd = in.count() != 0;
-  const double cd = in.number();
-  if(has_cd)
-    m.scores.cd = cd;
-  for(double& v : m.scores.value)
-    v = in.number();
+  m.scores = read_scores(in);
   for(std::size_t k = in.count(); k > 0; --k)
   {
     const std::string name = in.text();
@@ -854,12 +868,9 @@ int run(const Arguments& args, const std::string& command)
   return 0;
 }
 
-// The human-vs-human scores of every model (the `human` sub-command's per-model row).
 // human_model() in a child process of its own, as run_model_isolated() runs the methods: a crash
 // while the model is loaded or perturbed (CGAL 5.5.1's isotropic_remeshing() on models 284 and
 // 302 at 0.5 mean edge lengths) is a problem of that model, not the end of `human` or `folds`.
-const std::string lost_human_child = "human segmentations: ";
-
 void human_model_isolated(const psb::Dataset& data, int model, Model_result& r)
 {
   r.model = model;
@@ -870,15 +881,13 @@ void human_model_isolated(const psb::Dataset& data, int model, Model_result& r)
     w.count(one.faces).count(one.humans).count(one.ok).count(one.problems.size());
     for(const std::string& p : one.problems)
       w.text(p);
-    const psb::Scores mean = one.human.mean();
-    w.count(mean.cd.has_value()).number(mean.cd.value_or(0));
-    for(double v : mean.value)
-      w.number(v);
+    write_scores(w, one.human.mean());
     return w.str();
   });
   if(child.status != psb::Child_outcome::finished)
   {
-    r.problems.push_back(lost_human_child +
+    r.child_lost = true;
+    r.problems.push_back(std::string("human segmentations: ") +
                          (child.status == psb::Child_outcome::timeout ? "timeout: " : "crashed: ") + child.message);
     return;
   }
@@ -889,17 +898,12 @@ void human_model_isolated(const psb::Dataset& data, int model, Model_result& r)
   r.problems.resize(in.count());
   for(std::string& p : r.problems)
     p = in.text();
-  psb::Scores mean;
-  const bool has_cd = in.count() != 0;
-  const double cd = in.number();
-  if(has_cd)
-    mean.cd = cd;
-  for(double& v : mean.value)
-    v = in.number();
+  const psb::Scores mean = read_scores(in);
   if(r.ok)
     r.human.add(mean); // one term: its mean is the child's, bit for bit
 }
 
+// The human-vs-human scores of every model (the `human` sub-command's per-model row).
 std::vector<Model_result> human_results(const psb::Dataset& data, const std::vector<int>& models, std::size_t jobs)
 {
   return for_each_model(models, jobs, [&](int model, Model_result& r) { human_model_isolated(data, model, r); },
@@ -1075,10 +1079,9 @@ int folds(const Arguments& args, const std::string& command)
     const std::vector<Model_result> h = human_results(data, models, jobs);
     // the models whose child was lost (the other problems of people's files are the methods' too)
     for(std::size_t i = 0; i < h.size(); ++i)
-      for(const std::string& p : h[i].problems)
-        if(p.rfind(lost_human_child, 0) == 0)
-          problems.push_back(std::string("people") + (several_seeds ? ", seed" + std::to_string(seeds[k]) : std::string()) +
-                           ", model " + std::to_string(models[i]) + ": " + p);
+      if(h[i].child_lost)
+        problems.push_back(std::string("people") + (several_seeds ? ", seed" + std::to_string(seeds[k]) : std::string()) +
+                           ", model " + std::to_string(models[i]) + ": " + h[i].problems.back());
     humans.insert(humans.end(), h.begin(), h.end());
   }
   const psb::Fold_selection selection = psb::select_by_folds(rows, scores, metric);
