@@ -440,13 +440,30 @@ psb::Scores read_scores(psb::Record_reader& in)
   return scores;
 }
 
+// What a Model_result says of the model itself (its files, not a method's result), through the pipe.
+void write_model_header(psb::Record_writer& w, const Model_result& r)
+{
+  w.count(r.faces).count(r.humans).count(r.ok).count(r.load_problems).count(r.problems.size());
+  for(const std::string& p : r.problems)
+    w.text(p);
+}
+
+void read_model_header(psb::Record_reader& in, Model_result& r)
+{
+  r.faces = in.count();
+  r.humans = in.count();
+  r.ok = in.count() != 0;
+  r.load_problems = in.count();
+  r.problems.resize(in.count());
+  for(std::string& p : r.problems)
+    p = in.text();
+}
+
 // A Model_result of one method through the pipe of psb_isolation.h, exactly.
 std::string encode(const Model_result& r)
 {
   psb::Record_writer w;
-  w.count(r.faces).count(r.humans).count(r.ok).count(r.load_problems).count(r.problems.size());
-  for(const std::string& p : r.problems)
-    w.text(p);
+  write_model_header(w, r);
   const Method_result& m = r.methods.at(0);
   w.count(m.ok).text(m.message).count(m.segments).count(m.target);
   write_scores(w, m.scores);
@@ -460,13 +477,7 @@ Model_result decode(const std::string& bytes)
 {
   psb::Record_reader in(bytes);
   Model_result r;
-  r.faces = in.count();
-  r.humans = in.count();
-  r.ok = in.count() != 0;
-  r.load_problems = in.count();
-  r.problems.resize(in.count());
-  for(std::string& p : r.problems)
-    p = in.text();
+  read_model_header(in, r);
   Method_result m;
   m.ok = in.count() != 0;
   m.message = in.text();
@@ -878,9 +889,7 @@ void human_model_isolated(const psb::Dataset& data, int model, Model_result& r)
     Model_result one;
     human_model(data, model, one);
     psb::Record_writer w;
-    w.count(one.faces).count(one.humans).count(one.ok).count(one.problems.size());
-    for(const std::string& p : one.problems)
-      w.text(p);
+    write_model_header(w, one);
     write_scores(w, one.human.mean());
     return w.str();
   });
@@ -892,12 +901,7 @@ void human_model_isolated(const psb::Dataset& data, int model, Model_result& r)
     return;
   }
   psb::Record_reader in(child.output);
-  r.faces = in.count();
-  r.humans = in.count();
-  r.ok = in.count() != 0;
-  r.problems.resize(in.count());
-  for(std::string& p : r.problems)
-    p = in.text();
+  read_model_header(in, r);
   const psb::Scores mean = read_scores(in);
   if(r.ok)
     r.human.add(mean); // one term: its mean is the child's, bit for bit
@@ -1040,6 +1044,11 @@ int folds(const Arguments& args, const std::string& command)
   const double wall0 = psb::wall_seconds();
   psb::Candidate_scores scores(candidates.size());
   std::vector<std::string> problems;
+  // "WHO[, seedS], model N: TEXT", for a candidate's results and for people's alike
+  const auto add_problem = [&](const std::string& who, std::size_t k, int model, const std::string& text) {
+    problems.push_back(who + (several_seeds ? ", seed" + std::to_string(seeds[k]) : std::string()) + ", model " +
+                       std::to_string(model) + ": " + text);
+  };
   for(std::size_t c = 0; c < candidates.size(); ++c)
   {
     psb::saliency_overrides().clear();
@@ -1066,8 +1075,7 @@ int folds(const Arguments& args, const std::string& command)
           if(i < results.size() && m < results[i].methods.size() && results[i].methods[m].ok)
             scores[c][m][k * models.size() + i] = results[i].methods[m].scores;
         for(const std::string& p : results[i].problems)
-          problems.push_back(label(c) + (several_seeds ? ", " + seed_name : std::string()) + ", model " +
-                             std::to_string(models[i]) + ": " + p);
+          add_problem(label(c), k, models[i], p);
       }
     }
   }
@@ -1080,8 +1088,7 @@ int folds(const Arguments& args, const std::string& command)
     // the models whose child was lost (the other problems of people's files are the methods' too)
     for(std::size_t i = 0; i < h.size(); ++i)
       if(h[i].child_lost)
-        problems.push_back(std::string("people") + (several_seeds ? ", seed" + std::to_string(seeds[k]) : std::string()) +
-                           ", model " + std::to_string(models[i]) + ": " + h[i].problems.back());
+        add_problem("people", k, models[i], h[i].problems.back());
     humans.insert(humans.end(), h.begin(), h.end());
   }
   const psb::Fold_selection selection = psb::select_by_folds(rows, scores, metric);
